@@ -85,10 +85,10 @@ def scene_from_model(model: mujoco.MjModel, name: str, source: str = "") -> Scen
                 name=bname,
                 category=categories.get(bname, category_from_name(bname)),
                 object=body_names[model.body_rootid[b]],
-                position=pos.tolist(),
-                orientation=q.tolist(),
-                half_extents=half.tolist(),
-                center=center.tolist(),
+                position=_r(pos),
+                orientation=_r(q),
+                half_extents=_r(half),
+                center=_r(center),
                 mass=float(model.body_mass[b]),
                 movable=movable,
                 geoms=boxes,
@@ -101,8 +101,8 @@ def scene_from_model(model: mujoco.MjModel, name: str, source: str = "") -> Scen
         common = {
             "parent": body_names[parent],
             "child": bname,
-            "relative_position": rel_pos.tolist(),
-            "relative_orientation": rel_q.tolist(),
+            "relative_position": _r(rel_pos),
+            "relative_orientation": _r(rel_q),
         }
         if not joints:
             relations.append(AttachRelation(**common))
@@ -121,12 +121,19 @@ def scene_from_model(model: mujoco.MjModel, name: str, source: str = "") -> Scen
     return graph.canonical()
 
 
+def _r(values: np.ndarray) -> list[float]:
+    """Floats rounded to 1e-9 (nm, nrad): drops compiler noise such as 0.11599999999999999."""
+    return [round(float(x), 9) + 0.0 for x in values]
+
+
 def _category_overrides(model: mujoco.MjModel) -> dict[str, str]:
     out = {}
     for i in range(model.ntext):
-        text = model.text(i)
-        if text.name.startswith(CATEGORY_PREFIX):
-            out[text.name[len(CATEGORY_PREFIX) :]] = str(text.data).strip().lower()
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_TEXT, i) or ""
+        if name.startswith(CATEGORY_PREFIX):
+            adr, size = int(model.text_adr[i]), int(model.text_size[i])
+            data = bytes(model.text_data[adr : adr + size]).rstrip(b"\0").decode()
+            out[name[len(CATEGORY_PREFIX) :]] = data.strip().lower()
     return out
 
 
@@ -162,8 +169,8 @@ def _joint_relation(
         **common,
         joint=jname,
         joint_type=_JOINT_TYPES[model.jnt_type[j]],
-        axis=data.xaxis[j].tolist(),
-        anchor=data.xanchor[j].tolist(),
+        axis=_r(data.xaxis[j]),
+        anchor=_r(data.xanchor[j]),
         range=model.jnt_range[j].tolist(),
         damping=float(model.dof_damping[model.jnt_dofadr[j]]),
         position=float(data.qpos[adr]),
@@ -182,5 +189,5 @@ def _geom_boxes(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> list[B
         rot = data.geom_xmat[g].reshape(3, 3)
         center = data.geom_xpos[g] + rot @ local_c
         half = np.abs(rot) @ local_h
-        boxes.append(Box(center=center.tolist(), half_extents=half.tolist()))
+        boxes.append(Box(center=_r(center), half_extents=_r(half)))
     return boxes

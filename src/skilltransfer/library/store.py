@@ -300,8 +300,8 @@ class LadybugStore:
             prims = [
                 r[0]
                 for r in self._run(
-                    "MATCH (:`Subtask` {`name`: $k})-[:`CONTAIN`]->(p:`Primitive`) RETURN p.`action` "
-                    "ORDER BY p.`order`",
+                    "MATCH (:`Subtask` {`name`: $k})-[:`CONTAIN`]->(p:`Primitive`) "
+                    "RETURN p.`action` ORDER BY p.`order`",
                     {"k": props["name"]},
                 )
             ]

@@ -1,0 +1,267 @@
+"""The ``skilltransfer`` command line. Errors print one line and exit with code 2."""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from skilltransfer.errors import SkillTransferError
+from skilltransfer.library import (
+    REFERENCE_SCENE,
+    REFERENCE_TASK,
+    TRANSFER_SCENE,
+    LadybugStore,
+    load_task_file,
+    open_library,
+    relation_triples,
+    scene_from_mjcf,
+    shipped_scene,
+    shipped_task,
+)
+from skilltransfer.library.errors import LibraryError
+from skilltransfer.library.paths import scenes_dir, tasks_dir
+from skilltransfer.library.state import Measurement
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, help=__doc__)
+library_app = typer.Typer(no_args_is_help=True, help="Build, inspect and query the skill library.")
+query_app = typer.Typer(no_args_is_help=True, help="Queries of the state graph.")
+app.add_typer(library_app, name="library")
+library_app.add_typer(query_app, name="query")
+console = Console()
+
+DbOption = Annotated[Path, typer.Option("--db", help="library directory (created if missing)")]
+JsonFlag = Annotated[bool, typer.Option("--json", help="print JSON")]
+
+
+def _print_json(obj: object) -> None:
+    sys.stdout.write(json.dumps(obj, indent=2) + "\n")
+
+
+# ---- library ----------------------------------------------------------------------------------
+@library_app.command("import-scene")
+def import_scene(
+    file: Annotated[Path, typer.Argument(help="MJCF scene file")],
+    db: DbOption,
+    name: Annotated[str | None, typer.Option(help="scene name (default: file stem)")] = None,
+    replace: Annotated[bool, typer.Option(help="replace a scene of the same name")] = False,
+) -> None:
+    """Parse an MJCF scene with MuJoCo and store its scene graph."""
+    graph = scene_from_mjcf(file, name)
+    with open_library(db) as lib:
+        lib.put_scene(graph, replace=replace)
+    console.print(
+        f"imported scene [bold]{graph.name}[/]: {len(graph.parts)} parts, "
+        f"{len(graph.relations)} relations"
+    )
+
+
+@library_app.command("add-task")
+def add_task(
+    file: Annotated[Path, typer.Argument(help="task file (YAML or JSON)")],
+    db: DbOption,
+    replace: Annotated[bool, typer.Option(help="replace a task of the same name")] = False,
+) -> None:
+    """Check a task file against its scene and store it in the task graph."""
+    task = load_task_file(file)
+    with open_library(db, create=False) as lib:
+        task = lib.put_task(task, replace=replace, where=str(file))
+    console.print(f"added task [bold]{task.name}[/]: {len(task.subtasks)} subtasks")
+
+
+@library_app.command("import-cypher")
+def import_cypher(
+    file: Annotated[Path, typer.Argument(help="Cypher script from `library export`")],
+    db: DbOption,
+) -> None:
+    """Load a Cypher export into a library (all statements or none)."""
+    if not file.is_file():
+        raise LibraryError(f"{file}: no such Cypher script")
+    with open_library(db) as lib:
+        lib.import_cypher(file.read_text(), where=str(file))
+        console.print(f"loaded {file}: scenes {lib.scene_names()}, tasks {lib.task_names()}")
+
+
+@library_app.command("show")
+def show(db: DbOption) -> None:
+    """Print the library: scenes with their parts and relations, tasks with their subtasks."""
+    with open_library(db, create=False, read_only=True) as lib:
+        print_library(lib)
+
+
+@library_app.command("export")
+def export(
+    db: DbOption,
+    format: Annotated[str, typer.Option("--format", help="json | cypher | triples")] = "json",
+    out: Annotated[Path | None, typer.Option(help="write to a file instead of stdout")] = None,
+) -> None:
+    """Export the whole library as JSON, a Cypher script, or relation triples."""
+    if format not in ("json", "cypher", "triples"):
+        raise LibraryError(f"--format: expected json, cypher or triples, not {format!r}")
+    with open_library(db, create=False, read_only=True) as lib:
+        if format == "json":
+            text = json.dumps(lib.export_json(), indent=2) + "\n"
+        elif format == "cypher":
+            text = lib.export_cypher()
+        else:
+            text = "".join(
+                f"// scene {n}\n" + "\n".join(relation_triples(lib.get_scene(n))) + "\n"
+                for n in lib.scene_names()
+            )
+    if out is None:
+        sys.stdout.write(text)
+    else:
+        out.write_text(text)
+        console.print(f"wrote {out}")
+
+
+@library_app.command("path")
+def path() -> None:
+    """Print where the shipped scenes and tasks live."""
+    typer.echo(f"scenes: {scenes_dir()}")
+    typer.echo(f"tasks:  {tasks_dir()}")
+
+
+def _scene_for(lib: LadybugStore, scene: str | None, part: str) -> str:
+    if scene:
+        return scene
+    having = [n for n in lib.scene_names() if lib.get_scene(n).has_part(part)]
+    if len(having) == 1:
+        return having[0]
+    if not having:
+        raise LibraryError(f"--target: no scene in the library has a part {part!r}")
+    raise LibraryError(
+        f"--target: {part!r} is in scenes {', '.join(having)}; name one with --scene"
+    )
+
+
+@query_app.command("require")
+def query_require(
+    db: DbOption,
+    action: Annotated[str, typer.Option(help="action (or alias) from the vocabulary")],
+    actor: Annotated[str, typer.Option(help="actor object, e.g. gripper")],
+    target: Annotated[str, typer.Option(help="target part")],
+    scene: Annotated[
+        str | None, typer.Option(help="scene (default: the one with the target)")
+    ] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """What executing (action, actor, target) needs: target pose and size, joint, actor state."""
+    with open_library(db, create=False, read_only=True) as lib:
+        result = lib.require(_scene_for(lib, scene, target), action, actor, target)
+    if as_json:
+        _print_json(result.model_dump())
+    else:
+        console.print_json(result.model_dump_json())
+
+
+@library_app.command("obtain")
+def obtain(
+    db: DbOption,
+    scene: Annotated[str, typer.Option(help="scene to update")],
+    state: Annotated[list[str], typer.Option(help="'subject relation value', repeatable")],
+    measured: Annotated[
+        Path | None, typer.Option(help="JSON with joint_positions/part_poses")
+    ] = None,
+) -> None:
+    """Apply Obtain states (and optional measurements) to a stored scene graph."""
+    triples = []
+    for s in state:
+        items = s.split()
+        if len(items) != 3:
+            raise LibraryError(f"--state {s!r}: expected 'subject relation value'")
+        triples.append(tuple(items))
+    meas = None
+    if measured is not None:
+        try:
+            meas = Measurement.model_validate_json(measured.read_text())
+        except (OSError, ValueError) as exc:
+            msg = str(exc).splitlines()[0]
+            raise LibraryError(f"{measured}: not a measurement file: {msg}") from None
+    with open_library(db, create=False) as lib:
+        graph = lib.obtain(scene, triples, measured=meas)
+    console.print(f"updated scene [bold]{scene}[/]: {len(graph.relations)} relations")
+
+
+# ---- output -----------------------------------------------------------------------------------
+def print_library(lib: LadybugStore) -> None:
+    for name in lib.scene_names():
+        g = lib.get_scene(name)
+        table = Table(title=f"scene {name} ({g.source})", title_justify="left")
+        for col in ("part", "category", "object", "position m", "half extents m", "movable"):
+            table.add_column(col)
+        for p in g.parts:
+            table.add_row(
+                p.name,
+                p.category,
+                p.object,
+                _v(p.position),
+                _v(p.half_extents),
+                "yes" if p.movable else "",
+            )
+        console.print(table)
+        rel = Table(title=f"relations of {name}", title_justify="left")
+        for col in ("type", "parent", "child", "details"):
+            rel.add_column(col)
+        for r in g.relations:
+            detail = ""
+            if r.type == "joint":
+                detail = f"{r.joint_type} axis {_v(r.axis)} range {_v(r.range)} q={r.position:.3f}"
+            rel.add_row(r.type, r.parent, r.child, detail)
+        console.print(rel)
+        console.print("facts: " + ", ".join(f"{k} = {v}" for k, v in g.facts.items()))
+    for name in lib.task_names():
+        t = lib.get_task(name)
+        table = Table(title=f"task {name}: {t.description}", title_justify="left")
+        for col in ("#", "action", "actor", "target", "require", "obtain"):
+            table.add_column(col)
+        for i, st in enumerate(t.subtasks):
+            table.add_row(
+                str(i), st.action, st.actor, st.target, _states(st.require), _states(st.obtain)
+            )
+        console.print(table)
+
+
+def _v(v: list[float]) -> str:
+    return "[" + ", ".join(f"{x:.3f}" for x in v) + "]"
+
+
+def _states(states: list[tuple[str, str, str]]) -> str:
+    return "\n".join(f"({a}, {b}, {c})" for a, b, c in states)
+
+
+# ---- main job ---------------------------------------------------------------------------------
+@app.command("demo")
+def demo(
+    db: Annotated[
+        Path | None, typer.Option("--db", help="library directory (default: temp)")
+    ] = None,
+) -> None:
+    """Build the library from the shipped scenes and reference task, and print it."""
+    directory = db or Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
+    with open_library(directory) as lib:
+        for scene in (REFERENCE_SCENE, TRANSFER_SCENE):
+            if scene not in lib.scene_names():
+                lib.put_scene(scene_from_mjcf(shipped_scene(scene)))
+        if REFERENCE_TASK not in lib.task_names():
+            lib.put_task(load_task_file(shipped_task(REFERENCE_TASK)))
+        print_library(lib)
+    console.print(f"library written to [bold]{directory}[/]")
+
+
+def main() -> None:
+    try:
+        app()
+    except SkillTransferError as exc:
+        typer.echo(f"error: {exc}", err=True)
+        raise SystemExit(2) from None
+
+
+if __name__ == "__main__":
+    main()
