@@ -77,17 +77,15 @@ def load_task_file(path: str | Path) -> Task:
         raise TaskFileError(f"{path}: field {loc}: {err['msg']}") from None
 
 
-def normalise_task(task: Task, vocabulary: Vocabulary | None = None) -> Task:
+def normalise_task(task: Task, graph: SceneGraph, vocabulary: Vocabulary | None = None) -> Task:
     """Replace action aliases by canonical names and fill primitives from the vocabulary."""
     vocab = vocabulary or default_vocabulary()
     subtasks = []
     for st in task.subtasks:
         spec = vocab.resolve(st.action)
-        subtasks.append(
-            st.model_copy(
-                update={"action": spec.name, "primitives": st.primitives or spec.primitives}
-            )
-        )
+        joint = graph.joint_for(st.target) if graph.has_part(st.target) else None
+        prims = st.primitives or spec.primitives_for(joint.joint_type if joint else None)
+        subtasks.append(st.model_copy(update={"action": spec.name, "primitives": prims}))
     return task.model_copy(update={"subtasks": subtasks})
 
 
@@ -132,7 +130,7 @@ def check_task(
                         raise TaskFileError(
                             f"{at}.{field}.{k}: scene {graph.name!r} has no part {name!r}"
                         )
-    return normalise_task(task, vocab)
+    return normalise_task(task, graph, vocab)
 
 
 def role_problem(graph: SceneGraph, spec: ActionSpec, actor: str, target: str) -> str | None:

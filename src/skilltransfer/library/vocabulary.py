@@ -28,6 +28,11 @@ class ActionSpec(BaseModel):
     require: list[Triple] = Field(default_factory=list)
     obtain: list[Triple] = Field(default_factory=list)
     primitives: list[str] = Field(default_factory=list)
+    joint_primitives: dict[str, list[str]] = Field(default_factory=dict)
+
+    def primitives_for(self, joint_type: str | None) -> list[str]:
+        """The primitives of this action on a target moved by a joint of ``joint_type``."""
+        return self.joint_primitives.get(joint_type or "", self.primitives)
 
     def expand(self, templates: list[Triple], actor: str, target: str) -> list[Triple]:
         """Substitute ``$actor`` and ``$target`` in state templates."""

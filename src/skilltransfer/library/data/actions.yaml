@@ -4,7 +4,8 @@
 #          it is attached to); movable = a free body; support = any part that can carry a movable.
 # require / obtain: the default state triples of the action; $actor and $target are replaced by
 #          the subtask's actor and target. Task files may add more.
-# primitives: the motion-level action primitives the subtask contains, in order.
+# primitives: the motion-level action primitives the subtask contains, in order;
+#          joint_primitives: the same, by the type of the target's joint.
 actions:
   approach:
     aliases: [move, move_to, reach]
@@ -30,6 +31,7 @@ actions:
     require: [[$actor, holding, $target]]
     obtain: [[$target, joint_position, open]]
     primitives: [follow_joint_path]
+    joint_primitives: {slide: [pull_along_axis], hinge: [swing_about_axis]}
   release:
     aliases: [drop, let_go, ungrasp]
     description: Open the gripper and move back from the part it holds.
