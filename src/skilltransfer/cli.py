@@ -236,6 +236,71 @@ def _states(states: list[tuple[str, str, str]]) -> str:
     return "\n".join(f"({a}, {b}, {c})" for a, b, c in states)
 
 
+# ---- task-level transfer ----------------------------------------------------------------------
+@app.command("plan")
+def plan(
+    db: DbOption,
+    reference: Annotated[str, typer.Option(help="name of the known task in the library")],
+    scene: Annotated[Path, typer.Option(help="MJCF of the new scene (imported if needed)")],
+    task: Annotated[str, typer.Option(help="the new task, in words")],
+    planner: Annotated[str, typer.Option(help="offline | llm")] = "offline",
+    model: Annotated[str, typer.Option(help="chat model for --planner llm")] = "gpt-4o",
+    base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible endpoint")] = None,
+    max_retries: Annotated[int, typer.Option(help="re-asks after an invalid reply")] = 2,
+    cache_dir: Annotated[
+        Path | None, typer.Option(help="LLM reply cache (default DB/llm_cache)")
+    ] = None,
+    print_prompts: Annotated[bool, typer.Option(help="print the four stages and exit")] = False,
+    as_json: JsonFlag = False,
+) -> None:
+    """Transfer a known task to a new scene; the plan is validated on the state graph."""
+    from skilltransfer.task import build_messages, plan_transfer
+
+    if max_retries < 0:
+        raise LibraryError("--max-retries: must be 0 or more")
+    graph = scene_from_mjcf(scene)
+    with open_library(db) as lib:
+        if graph.name not in lib.scene_names():
+            lib.put_scene(graph)
+        if print_prompts:
+            ref = lib.get_task(reference)
+            for m in build_messages(ref, lib.get_scene(ref.scene), lib.get_scene(graph.name), task):
+                typer.echo(f"===== {m['role']} =====\n{m['content']}\n")
+            return
+        report = plan_transfer(
+            lib,
+            reference,
+            graph.name,
+            task,
+            planner=planner,
+            model=model,
+            base_url=base_url,
+            max_retries=max_retries,
+            cache_dir=cache_dir or Path(db) / "llm_cache",
+        )
+    if as_json:
+        _print_json(report.to_json())
+    else:
+        table = Table(
+            title=f"{report.planner} plan for {report.scene}: {task}", title_justify="left"
+        )
+        for col in ("#", "action", "actor", "target", "require", "obtain"):
+            table.add_column(col)
+        for i, st in enumerate(report.subtasks):
+            table.add_row(
+                str(i), st.action, st.actor, st.target, _states(st.require), _states(st.obtain)
+            )
+        console.print(table)
+        console.print(
+            f"valid: {report.valid}; LLM calls: {report.llm_calls}; {report.planning_ms:.1f} ms"
+        )
+        for order, reason in report.violations:
+            console.print(f"[red]violation at subtask {order}: {reason}[/]")
+    if not report.valid:
+        typer.echo(f"error: no valid plan ({len(report.violations)} violation(s))", err=True)
+        raise typer.Exit(1)
+
+
 # ---- main job ---------------------------------------------------------------------------------
 @app.command("demo")
 def demo(

@@ -12,7 +12,17 @@ class PlanParseError(TaskTransferError):
 
 
 class PlanningFailed(TaskTransferError):
-    """No valid plan was found (the last violations are in the message)."""
+    """No valid plan was found; ``violations`` holds the last (order, reason) pairs."""
+
+    def __init__(
+        self,
+        message: str,
+        violations: list[tuple[int, str]] | None = None,
+        subtasks: list | None = None,
+    ):
+        super().__init__(message)
+        self.violations = violations or []
+        self.subtasks = subtasks or []
 
 
 class LLMError(TaskTransferError):

@@ -52,11 +52,13 @@ def validate_plan(plan: Plan, graph: SceneGraph, vocab: Vocabulary | None = None
             violations.append(Violation(order=i, reason=f"bad Require state: {exc}"))
             break
         for s in unmet:
-            violations.append(Violation(
-                order=i,
-                reason=f"Require not met before {full.action} {full.target}: ({', '.join(s)}); "
-                f"now {s[0]} {s[1]} is {describe(state, s[0], s[1])}",
-            ))
+            violations.append(
+                Violation(
+                    order=i,
+                    reason=f"Require not met before {full.action} {full.target}: ({', '.join(s)}); "
+                    f"now {s[0]} {s[1]} is {describe(state, s[0], s[1])}",
+                )
+            )
         if unmet:
             break
         try:
@@ -74,8 +76,14 @@ def validate_plan(plan: Plan, graph: SceneGraph, vocab: Vocabulary | None = None
     )
 
 
-def _static_problems(action: str, actor: str, target: str, target_object: str | None,
-                     graph: SceneGraph, vocab: Vocabulary) -> list[str]:
+def _static_problems(
+    action: str,
+    actor: str,
+    target: str,
+    target_object: str | None,
+    graph: SceneGraph,
+    vocab: Vocabulary,
+) -> list[str]:
     try:
         spec = vocab.resolve(action)
     except UnknownActionError as exc:
