@@ -164,3 +164,26 @@ def test_bad_inputs_exit_2_with_one_line(db: Path, tmp_path: Path) -> None:
         assert "Traceback" not in out.stderr
     after = run("library", "export", *lib, "--format", "cypher").stdout
     assert after == before
+
+
+def test_plan_command_offline_json(tmp_path: Path, door_xml: Path) -> None:
+    lib = tmp_path / "lib"
+    run("demo", "--db", str(lib))
+    args = [
+        "plan",
+        "--db",
+        str(lib),
+        "--reference",
+        "drawer_stack_cups",
+        "--scene",
+        str(door_xml),
+        "--task",
+        "open the door, take the cups out and stack them",
+    ]
+    data = json.loads(run(*args, "--json").stdout)
+    assert data["planner"] == "offline" and data["valid"] and data["llm_calls"] == 0
+    assert data["violations"] == [] and data["scene"] == "door_cabinet"
+    first = data["subtasks"][0]
+    assert set(first) == {"order", "action", "actor", "target", "require", "obtain"}
+    prompts = run(*args, "--print-prompts").stdout
+    assert all(f"Stage {k} -" in prompts for k in (1, 2, 3, 4))
