@@ -32,7 +32,9 @@ from skilltransfer.library.state import Measurement
 app = typer.Typer(add_completion=False, no_args_is_help=True, help=__doc__)
 library_app = typer.Typer(no_args_is_help=True, help="Build, inspect and query the skill library.")
 query_app = typer.Typer(no_args_is_help=True, help="Queries of the state graph.")
+experiment_app = typer.Typer(no_args_is_help=True, help="The paper's experiments.")
 app.add_typer(library_app, name="library")
+app.add_typer(experiment_app, name="experiment")
 library_app.add_typer(query_app, name="query")
 console = Console()
 
@@ -299,6 +301,53 @@ def plan(
     if not report.valid:
         typer.echo(f"error: no valid plan ({len(report.violations)} violation(s))", err=True)
         raise typer.Exit(1)
+
+
+@experiment_app.command("planning")
+def experiment_planning(
+    planner: Annotated[str, typer.Option(help="offline | llm | all")] = "offline",
+    model: Annotated[str, typer.Option(help="chat model for the llm planner")] = "gpt-4o",
+    base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible endpoint")] = None,
+    max_retries: Annotated[int, typer.Option(help="re-asks after an invalid reply")] = 2,
+    out: Annotated[Path, typer.Option(help="output directory")] = Path("runs/planning"),
+    as_json: JsonFlag = False,
+) -> None:
+    """Share of valid and correct plans over generated scene variants, per planner."""
+    from skilltransfer.experiments import run_planning, write_results
+
+    planners = {"offline": ["offline"], "llm": ["llm"], "all": ["offline", "llm"]}.get(planner)
+    if planners is None:
+        raise LibraryError(f"--planner: expected offline, llm or all, not {planner!r}")
+    result = run_planning(
+        planners,
+        model=model,
+        base_url=base_url,
+        max_retries=max_retries,
+        cache_dir=out / "llm_cache",
+    )
+    js, png = write_results(result, out)
+    if as_json:
+        _print_json(result)
+        return
+    table = Table(title="task-level transfer to generated scenes", title_justify="left")
+    for col in ("scene", "planner", "valid", "correct", "ms", "note"):
+        table.add_column(col)
+    for r in result["runs"]:
+        table.add_row(
+            r["scene"],
+            r["planner"],
+            str(r["valid"]),
+            str(r["correct"]),
+            str(r["planning_ms"]),
+            r["reason"][:60],
+        )
+    console.print(table)
+    for name, s in result["summary"].items():
+        console.print(
+            f"{name}: {s['valid']}/{s['scenes']} valid, {s['correct']}/{s['scenes']} "
+            f"correct, median {s['median_planning_ms']} ms"
+        )
+    console.print(f"wrote {js} and {png}")
 
 
 # ---- main job ---------------------------------------------------------------------------------

@@ -1,4 +1,10 @@
-"""The paper's experiments as commands (issues 4, 6, 7).
+"""The paper's experiments as commands (``skilltransfer experiment ...``).
 
-Not built yet: this layer is planned, see the issue named above.
+Built: the planning experiment (task-level transfer to generated scenes). Planned: the tactile
+experiment (issue 6) and the transfer comparison with the SAC baseline (issue 7).
 """
+
+from skilltransfer.experiments.planning import run_planning, write_results
+from skilltransfer.experiments.scene_variants import Variant, planning_variants
+
+__all__ = ["Variant", "planning_variants", "run_planning", "write_results"]
