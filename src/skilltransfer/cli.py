@@ -357,7 +357,10 @@ def demo(
         Path | None, typer.Option("--db", help="library directory (default: temp)")
     ] = None,
 ) -> None:
-    """Build the library from the shipped scenes and reference task, and print it."""
+    """Build the library from the shipped scenes and reference task, print it, and transfer the
+    reference task to the door scene with the offline planner (validated on the state graph)."""
+    from skilltransfer.task import plan_transfer
+
     directory = db or Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
     with open_library(directory) as lib:
         for scene in (REFERENCE_SCENE, TRANSFER_SCENE):
@@ -366,7 +369,21 @@ def demo(
         if REFERENCE_TASK not in lib.task_names():
             lib.put_task(load_task_file(shipped_task(REFERENCE_TASK)))
         print_library(lib)
+        text = "Open the door, take the cups out and stack them."
+        report = plan_transfer(lib, REFERENCE_TASK, TRANSFER_SCENE, text)
+    table = Table(
+        title=f"transferred plan for {TRANSFER_SCENE} (offline planner): {text}",
+        title_justify="left",
+    )
+    for col in ("#", "action", "actor", "target", "primitives"):
+        table.add_column(col)
+    for i, st in enumerate(report.subtasks):
+        table.add_row(str(i), st.action, st.actor, st.target, ", ".join(st.primitives))
+    console.print(table)
+    console.print(f"plan valid: {report.valid} ({report.planning_ms:.1f} ms)")
     console.print(f"library written to [bold]{directory}[/]")
+    if not report.valid:
+        raise typer.Exit(1)
 
 
 def main() -> None:

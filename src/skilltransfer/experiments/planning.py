@@ -13,6 +13,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from rich.console import Console
 from rich.progress import track
 
 from skilltransfer.experiments.scene_variants import Variant, planning_variants
@@ -72,7 +73,7 @@ def run_planning(
     with tempfile.TemporaryDirectory() as tmp, open_library(Path(tmp) / "lib") as lib:
         lib.put_scene(scene_from_mjcf(shipped_scene(REFERENCE_SCENE)))
         lib.put_task(load_task_file(shipped_task(REFERENCE_TASK)))
-        for v in track(variants, description="planning"):
+        for v in track(variants, description="planning", console=Console(stderr=True)):
             xml = Path(tmp) / f"{v.name}.xml"
             xml.write_text(v.xml)
             lib.put_scene(scene_from_mjcf(xml))
