@@ -220,14 +220,18 @@ def print_library(lib: LadybugStore) -> None:
         console.print("facts: " + ", ".join(f"{k} = {v}" for k, v in g.facts.items()))
     for name in lib.task_names():
         t = lib.get_task(name)
-        table = Table(title=f"task {name}: {t.description}", title_justify="left")
-        for col in ("#", "action", "actor", "target", "require", "obtain"):
-            table.add_column(col)
-        for i, st in enumerate(t.subtasks):
-            table.add_row(
-                str(i), st.action, st.actor, st.target, _states(st.require), _states(st.obtain)
-            )
-        console.print(table)
+        console.print(_subtask_table(f"task {name}: {t.description}", t.subtasks))
+
+
+def _subtask_table(title: str, subtasks: list) -> Table:
+    table = Table(title=title, title_justify="left")
+    for col in ("#", "action", "actor", "target", "require", "obtain"):
+        table.add_column(col)
+    for i, st in enumerate(subtasks):
+        table.add_row(
+            str(i), st.action, st.actor, st.target, _states(st.require), _states(st.obtain)
+        )
+    return table
 
 
 def _v(v: list[float]) -> str:
@@ -283,16 +287,8 @@ def plan(
     if as_json:
         _print_json(report.to_json())
     else:
-        table = Table(
-            title=f"{report.planner} plan for {report.scene}: {task}", title_justify="left"
-        )
-        for col in ("#", "action", "actor", "target", "require", "obtain"):
-            table.add_column(col)
-        for i, st in enumerate(report.subtasks):
-            table.add_row(
-                str(i), st.action, st.actor, st.target, _states(st.require), _states(st.obtain)
-            )
-        console.print(table)
+        title = f"{report.planner} plan for {report.scene}: {task}"
+        console.print(_subtask_table(title, report.subtasks))
         console.print(
             f"valid: {report.valid}; LLM calls: {report.llm_calls}; {report.planning_ms:.1f} ms"
         )

@@ -16,6 +16,14 @@ TABLE = (
 )
 
 
+VERTICAL_HANDLE = (
+    '<geom type="capsule" size="0.008" fromto="0 0 -0.06 0 0 0.06"/>'
+    '<geom type="box" size="0.0145 0.006 0.006" pos="0.0145 0 0.05"/>'
+    '<geom type="box" size="0.0145 0.006 0.006" pos="0.0145 0 -0.05"/>'
+)
+"""A vertical bar handle with two posts toward the door (in the handle body's frame)."""
+
+
 @dataclass
 class Variant:
     name: str
@@ -95,10 +103,7 @@ def cabinet_xml(
             f'<geom type="box" size="0.006 {hy - 0.012} {hz - 0.012}" '
             f'pos="0 {-side * (hy - 0.01)} 0"/>'
             f'<body name="{prefix}_door_handle" pos="-0.035 {-side * (2 * hy - 0.07)} 0">'
-            '<geom type="capsule" size="0.008" fromto="0 0 -0.06 0 0 0.06"/>'
-            '<geom type="box" size="0.0145 0.006 0.006" pos="0.0145 0 0.05"/>'
-            '<geom type="box" size="0.0145 0.006 0.006" pos="0.0145 0 -0.05"/>'
-            "</body></body>"
+            f"{VERTICAL_HANDLE}</body></body>"
         )
         handle = f"{prefix}_door_handle"
         z0 = lift + 2 * wall
@@ -110,10 +115,7 @@ def cabinet_xml(
             ' damping="5"/>'
             f'<geom type="box" size="0.006 {hy - 0.012} {hz - 0.012}"/>'
             f'<body name="{prefix}_door_handle" pos="-0.035 {-hy + 0.06} 0">'
-            '<geom type="capsule" size="0.008" fromto="0 0 -0.06 0 0 0.06"/>'
-            '<geom type="box" size="0.0145 0.006 0.006" pos="0.0145 0 0.05"/>'
-            '<geom type="box" size="0.0145 0.006 0.006" pos="0.0145 0 -0.05"/>'
-            "</body></body>"
+            f"{VERTICAL_HANDLE}</body></body>"
         )
         handle = f"{prefix}_door_handle"
         z0 = lift + 2 * wall
