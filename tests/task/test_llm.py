@@ -36,19 +36,24 @@ def door_plan(handle: str = "door_handle") -> str:
     )
 
 
-def test_good_plan(library: LadybugStore, replay_server, tmp_path: Path, monkeypatch) -> None:
-    monkeypatch.setenv("OPENAI_API_KEY", "sk-test-secret")
-    replay_server.replies = [door_plan()]
-    report = plan_transfer(
+def llm_plan(library: LadybugStore, server, cache: Path, **kw):
+    """Transfer the reference task to the door scene with the LLM planner on ``server``."""
+    return plan_transfer(
         library,
         "drawer_stack_cups",
         "door_cabinet",
         "open the door",
         planner="llm",
-        model="gpt-4o",
-        base_url=replay_server.base_url,
-        cache_dir=tmp_path / "cache",
+        base_url=server.base_url,
+        cache_dir=cache,
+        **kw,
     )
+
+
+def test_good_plan(library: LadybugStore, replay_server, tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-test-secret")
+    replay_server.replies = [door_plan()]
+    report = llm_plan(library, replay_server, tmp_path / "cache")
     assert report.valid and report.llm_calls == 1
     assert len(report.subtasks) == 13
     body = replay_server.requests[0]["body"]
@@ -59,15 +64,7 @@ def test_good_plan(library: LadybugStore, replay_server, tmp_path: Path, monkeyp
     assert body["response_format"]["type"] == "json_schema"
     assert replay_server.requests[0]["auth"] == "Bearer sk-test-secret"
     # replayed from the cache: no new request
-    again = plan_transfer(
-        library,
-        "drawer_stack_cups",
-        "door_cabinet",
-        "open the door",
-        planner="llm",
-        base_url=replay_server.base_url,
-        cache_dir=tmp_path / "cache",
-    )
+    again = llm_plan(library, replay_server, tmp_path / "cache")
     assert again.valid and again.llm_calls == 0 and len(replay_server.requests) == 1
 
 
@@ -76,15 +73,7 @@ def test_prose_around_json_and_no_structured_output(
 ) -> None:
     replay_server.reject_structured = True
     replay_server.replies = [f"Sure! Here is the plan:\n```json\n{door_plan()}\n```\nGood luck."]
-    report = plan_transfer(
-        library,
-        "drawer_stack_cups",
-        "door_cabinet",
-        "open the door",
-        planner="llm",
-        base_url=replay_server.base_url,
-        cache_dir=tmp_path / "c",
-    )
+    report = llm_plan(library, replay_server, tmp_path / "c")
     assert report.valid
     assert "response_format" not in replay_server.requests[-1]["body"]
 
@@ -93,15 +82,7 @@ def test_hallucinated_part_then_fix_on_retry(
     library: LadybugStore, replay_server, tmp_path: Path
 ) -> None:
     replay_server.replies = [door_plan("door_knob"), door_plan()]
-    report = plan_transfer(
-        library,
-        "drawer_stack_cups",
-        "door_cabinet",
-        "open the door",
-        planner="llm",
-        base_url=replay_server.base_url,
-        cache_dir=tmp_path / "c",
-    )
+    report = llm_plan(library, replay_server, tmp_path / "c")
     assert report.valid and report.llm_calls == 2
     feedback = replay_server.requests[1]["body"]["messages"][-1]["content"]
     assert "unknown part 'door_knob'" in feedback
@@ -111,16 +92,7 @@ def test_garbage_every_time_fails_clearly(
     library: LadybugStore, replay_server, tmp_path: Path
 ) -> None:
     replay_server.replies = ["I cannot help with that."] * 3
-    report = plan_transfer(
-        library,
-        "drawer_stack_cups",
-        "door_cabinet",
-        "open the door",
-        planner="llm",
-        base_url=replay_server.base_url,
-        max_retries=2,
-        cache_dir=tmp_path / "c",
-    )
+    report = llm_plan(library, replay_server, tmp_path / "c", max_retries=2)
     assert not report.valid and report.llm_calls == 3
     assert "no JSON" in report.violations[0][1]
 

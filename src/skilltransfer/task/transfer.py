@@ -73,20 +73,36 @@ def plan_transfer(
     ref_task = lib.get_task(reference)
     ref_graph, graph = lib.get_scene(ref_task.scene), lib.get_scene(scene)
     start = time.perf_counter()
-    if planner == "offline":
-        plan = OfflinePlanner().plan(ref_task, ref_graph, graph, task_text)
-        result = validate_plan(plan, graph)
+
+    def report(
+        target: str | None,
+        subtasks: list[Subtask],
+        violations: list[tuple[int, str]],
+        llm_calls: int,
+        final: SceneGraph | None,
+    ) -> PlanReport:
         return PlanReport(
             planner=planner,
             task=task_text,
             scene=scene,
-            target=plan.target,
-            subtasks=result.plan.subtasks,
-            valid=result.valid,
-            violations=[(v.order, v.reason) for v in result.violations],
-            llm_calls=0,
+            target=target,
+            subtasks=subtasks,
+            valid=final is not None and not violations,
+            violations=violations,
+            llm_calls=llm_calls,
             planning_ms=1000 * (time.perf_counter() - start),
-            final_scene=result.final_scene,
+            final_scene=final,
+        )
+
+    if planner == "offline":
+        plan = OfflinePlanner().plan(ref_task, ref_graph, graph, task_text)
+        result = validate_plan(plan, graph)
+        return report(
+            plan.target,
+            result.plan.subtasks,
+            [(v.order, v.reason) for v in result.violations],
+            0,
+            result.final_scene,
         )
     if planner != "llm":
         raise TaskTransferError(f"--planner: expected offline or llm, not {planner!r}")
@@ -95,26 +111,5 @@ def plan_transfer(
     try:
         plan, result = llm.plan(ref_task, ref_graph, graph, task_text, target=target)
     except PlanningFailed as exc:
-        return PlanReport(
-            planner=planner,
-            task=task_text,
-            scene=scene,
-            target=target,
-            subtasks=exc.subtasks,
-            valid=False,
-            violations=exc.violations,
-            llm_calls=llm.calls,
-            planning_ms=1000 * (time.perf_counter() - start),
-        )
-    return PlanReport(
-        planner=planner,
-        task=task_text,
-        scene=scene,
-        target=target,
-        subtasks=plan.subtasks,
-        valid=True,
-        violations=[],
-        llm_calls=llm.calls,
-        planning_ms=1000 * (time.perf_counter() - start),
-        final_scene=result.final_scene,
-    )
+        return report(target, exc.subtasks, exc.violations, llm.calls, None)
+    return report(target, plan.subtasks, [], llm.calls, result.final_scene)
