@@ -34,7 +34,9 @@ library_app = typer.Typer(no_args_is_help=True, help="Build, inspect and query t
 query_app = typer.Typer(no_args_is_help=True, help="Queries of the state graph.")
 experiment_app = typer.Typer(no_args_is_help=True, help="The paper's experiments.")
 app.add_typer(library_app, name="library")
+tactile_app = typer.Typer(no_args_is_help=True, help="Tactile contour extraction.")
 app.add_typer(experiment_app, name="experiment")
+app.add_typer(tactile_app, name="tactile")
 library_app.add_typer(query_app, name="query")
 console = Console()
 
@@ -343,6 +345,77 @@ def experiment_planning(
             f"{name}: {s['valid']}/{s['scenes']} valid, {s['correct']}/{s['scenes']} "
             f"correct, median {s['median_planning_ms']} ms"
         )
+    console.print(f"wrote {js} and {png}")
+
+
+# ---- tactile ----------------------------------------------------------------------------------
+@tactile_app.command("extract")
+def tactile_extract(
+    image: Annotated[Path, typer.Argument(help="GelSight frame (320x240 RGB; 4:3 is resized)")],
+    reference: Annotated[Path | None, typer.Option(help="no-contact frame of the sensor")] = None,
+    method: Annotated[str, typer.Option(help="adaptive | fixed")] = "adaptive",
+    overlay_out: Annotated[Path | None, typer.Option("--overlay", help="write the figure")] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """Contour points, Hough lines and the dominant line direction of a tactile frame."""
+    import cv2
+
+    from skilltransfer.tactile import extract, load_frame, overlay
+
+    frame, resized = load_frame(image)
+    ref = load_frame(reference)[0] if reference is not None else None
+    contour = extract(frame, ref, method)  # type: ignore[arg-type]
+    figure = cv2.cvtColor(overlay(frame, contour), cv2.COLOR_RGB2BGR)
+    if overlay_out is not None and not cv2.imwrite(str(overlay_out), figure):
+        raise LibraryError(f"--overlay: cannot write {overlay_out}")
+    if resized:
+        typer.echo(f"note: {image} was resized to 320x240", err=True)
+    if as_json:
+        _print_json(contour.to_json())
+    else:
+        console.print(
+            f"contact: {contour.contact}; {len(contour.points)} contour points; "
+            f"{len(contour.lines)} lines; dominant angle {contour.dominant_angle_deg}; "
+            f"T_texture {contour.T_texture}; thresholds {contour.thresholds}"
+        )
+
+
+@experiment_app.command("tactile")
+def experiment_tactile(
+    renders: Annotated[int, typer.Option(help="taxim renders per shape")] = 20,
+    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    real_dir: Annotated[Path, typer.Option(help="real frames")] = Path("../shared/tactile-real"),
+    out: Annotated[Path, typer.Option(help="output directory")] = Path("runs/tactile"),
+    as_json: JsonFlag = False,
+) -> None:
+    """Table II regenerated (adaptive vs fixed thresholds), stripe angles, real frames."""
+    from skilltransfer.experiments.tactile import run_tactile, write_tactile
+
+    if renders < 1:
+        raise LibraryError("--renders: must be at least 1")
+    result, examples = run_tactile(renders, seed, real_dir)
+    js, png = write_tactile(result, examples, out)
+    if as_json:
+        _print_json(result)
+        return
+    table = Table(
+        title="Table II: contour RMSE, px (extracted->true / true->extracted)", title_justify="left"
+    )
+    for col in ("shape", "adaptive", "fixed"):
+        table.add_column(col)
+    for kind, row in result["table_ii_rmse"].items():
+        table.add_row(
+            kind,
+            *(
+                f"{row[m]['rmse_to_truth_px']} / {row[m]['rmse_from_truth_px']}"
+                f" (missed {row[m]['missed']})"
+                for m in ("adaptive", "fixed")
+            ),
+        )
+    console.print(table)
+    console.print(f"stripe angle: {result['stripe_angle']}")
+    console.print(f"ball presses: {result['ball_presses']}")
+    console.print(f"real contact: {result['real_contact']}")
     console.print(f"wrote {js} and {png}")
 
 

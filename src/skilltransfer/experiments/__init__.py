@@ -1,7 +1,7 @@
 """The paper's experiments as commands (``skilltransfer experiment ...``).
 
-Built: the planning experiment (task-level transfer to generated scenes). Planned: the tactile
-experiment (issue 6) and the transfer comparison with the SAC baseline (issue 7).
+Built: the planning experiment (task-level transfer to generated scenes) and the tactile
+experiment (Table II). Planned: the transfer comparison with the SAC baseline (issue 7).
 """
 
 from skilltransfer.experiments.planning import run_planning, write_results
