@@ -11,6 +11,7 @@ Success terminates the episode; the time limit truncates it.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -30,15 +31,17 @@ def find_handle(graph) -> tuple[str, str]:
         if p.category == "handle" and joint is not None:
             found.append((p.name, joint.joint))
     if len(found) != 1:
-        raise SimError(f"scene {graph.name!r}: expected one handle fixed to a jointed body, "
-                       f"found {len(found)} ({', '.join(n for n, _ in found) or 'none'})")
+        raise SimError(
+            f"scene {graph.name!r}: expected one handle fixed to a jointed body, "
+            f"found {len(found)} ({', '.join(n for n, _ in found) or 'none'})"
+        )
     return found[0]
 
 
 class OpenArticulatedEnv(gym.Env):
     """Open the articulated part of a scene by its handle."""
 
-    metadata = {"render_modes": []}
+    metadata: ClassVar[dict] = {"render_modes": []}
 
     def __init__(self, scene: str | Path, max_steps: int = 500, control_freq: int = 20):
         self.sim = make_scene_env(scene, control_freq=control_freq, horizon=max_steps)
@@ -76,8 +79,13 @@ class OpenArticulatedEnv(gym.Env):
         success = frac >= OPENED_FRACTION
         reward = 2.0 if success else 0.25 * (1.0 - np.tanh(10.0 * self._distance()))
         truncated = self._steps >= self.max_steps and not success
-        return self._obs(), float(reward), bool(success), bool(truncated), {
-            "opened_fraction": frac, "success": success}
+        return (
+            self._obs(),
+            float(reward),
+            bool(success),
+            bool(truncated),
+            {"opened_fraction": frac, "success": success},
+        )
 
     def close(self) -> None:
         self.sim.close()

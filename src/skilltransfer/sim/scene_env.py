@@ -36,16 +36,30 @@ def _robosuite_env_class():
     return ManipulationEnv
 
 
-def make_scene_env(scene: str | Path, seed: int = 0, control_freq: int = 20,
-                   horizon: int = 1000, render: bool = False):
+def make_scene_env(
+    scene: str | Path,
+    seed: int = 0,
+    control_freq: int = 20,
+    horizon: int = 1000,
+    render: bool = False,
+):
     """A :class:`SceneEnv` for ``scene`` (robosuite is imported here)."""
     from robosuite.controllers import load_composite_controller_config
 
     cls = scene_env_class()
     config = load_composite_controller_config(controller=None, robot="IIWA")
-    return cls(scene=Path(scene), seed=seed, controller_configs=config, has_renderer=False,
-               has_offscreen_renderer=render, use_camera_obs=False, control_freq=control_freq,
-               horizon=horizon, hard_reset=False, ignore_done=True)
+    return cls(
+        scene=Path(scene),
+        seed=seed,
+        controller_configs=config,
+        has_renderer=False,
+        has_offscreen_renderer=render,
+        use_camera_obs=False,
+        control_freq=control_freq,
+        horizon=horizon,
+        hard_reset=False,
+        ignore_done=True,
+    )
 
 
 _CLS = None
@@ -72,8 +86,9 @@ def _define():
         def __init__(self, scene: Path, seed: int = 0, **kwargs):
             self.scene_path = Path(scene)
             self.scene_model = load_model(self.scene_path)  # errors name the file
-            self.initial_graph = scene_from_model(self.scene_model, self.scene_path.stem,
-                                                  source=str(self.scene_path))
+            self.initial_graph = scene_from_model(
+                self.scene_model, self.scene_path.stem, source=str(self.scene_path)
+            )
             self._support = {p.name for p in self.initial_graph.parts if p.category == "table"}
             self._seed = seed
             super().__init__(robots="IIWA", **kwargs)
@@ -85,8 +100,9 @@ def _define():
             robot.set_base_xpos(robot.base_xpos_offset["table"](TABLE_SIZE[0]))
             arena = TableArena(table_full_size=TABLE_SIZE, table_offset=TABLE_TOP)
             arena.set_origin([0, 0, 0])
-            self.model = ManipulationTask(mujoco_arena=arena,
-                                          mujoco_robots=[r.robot_model for r in self.robots])
+            self.model = ManipulationTask(
+                mujoco_arena=arena, mujoco_robots=[r.robot_model for r in self.robots]
+            )
 
         def _initialize_sim(self, xml_string=None):
             xml = xml_string or self.model.get_xml()
@@ -105,16 +121,21 @@ def _define():
             try:
                 self.sim = MjSim(base.compile())
             except ValueError as exc:
-                raise SimError(f"{self.scene_path}: cannot merge the scene into robosuite: "
-                               f"{' '.join(str(exc).split())}") from None
+                raise SimError(
+                    f"{self.scene_path}: cannot merge the scene into robosuite: "
+                    f"{' '.join(str(exc).split())}"
+                ) from None
             self.sim.forward()
             self.initialize_time(self.control_freq)
 
         def _setup_references(self):
             super()._setup_references()
             m = self.sim.model._model
-            self.body_ids = {p.name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, PREFIX + p.name)
-                             for p in self.initial_graph.parts if p.name not in self._support}
+            self.body_ids = {
+                p.name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, PREFIX + p.name)
+                for p in self.initial_graph.parts
+                if p.name not in self._support
+            }
             self.joint_qpos = {}
             for j in self.initial_graph.joints():
                 jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, PREFIX + j.joint)
@@ -155,18 +176,22 @@ def _define():
                     hi = np.asarray(box.box.upper[:2]) - radius - PLACEMENT_MARGIN - 0.01
                     for _ in range(200):
                         xy = rng.uniform(lo, hi) if np.all(hi > lo) else pos[:2]
-                        if all(np.linalg.norm(xy - q) > radius + r + PLACEMENT_MARGIN
-                               for q, r in placed):
+                        if all(
+                            np.linalg.norm(xy - q) > radius + r + PLACEMENT_MARGIN
+                            for q, r in placed
+                        ):
                             break
                     else:
-                        raise SimError(f"{self.scene_path}: no room in {box.name!r} for "
-                                       f"{p.name!r} and the other objects")
+                        raise SimError(
+                            f"{self.scene_path}: no room in {box.name!r} for "
+                            f"{p.name!r} and the other objects"
+                        )
                     pos = np.r_[xy, pos[2] + 0.001]
                 placed.append((pos[:2], radius))
                 yaw = rng.uniform(-math.pi, math.pi)
                 adr = self.free_qpos[p.name]
-                qpos[adr:adr + 3] = pos + TABLE_TOP
-                qpos[adr + 3:adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+                qpos[adr : adr + 3] = pos + TABLE_TOP
+                qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
             self.sim.forward()
 
         # ---- state in the scene frame --------------------------------------------------------
@@ -183,8 +208,10 @@ def _define():
             for name in self.free_qpos:
                 pos, q = self.part_pose(name)
                 poses[name] = Pose(position=pos.tolist(), orientation=q.tolist())
-            return Measurement(joint_positions={j: self.joint_position(j) for j in self.joint_qpos},
-                               part_poses=poses)
+            return Measurement(
+                joint_positions={j: self.joint_position(j) for j in self.joint_qpos},
+                part_poses=poses,
+            )
 
         def scene_graph(self) -> SceneGraph:
             """The scene graph refreshed from the simulator state."""

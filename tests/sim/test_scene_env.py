@@ -1,0 +1,87 @@
+"""The robosuite scene env: any convention scene loads, placement is seeded, gym envs pass."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from skilltransfer.library import shipped_scene
+from skilltransfer.sim.errors import SimError
+from skilltransfer.sim.gym_envs import find_handle, open_door_env, open_drawer_env
+from skilltransfer.sim.scene_env import make_scene_env
+
+
+@pytest.fixture(scope="module")
+def door_env():
+    env = make_scene_env(shipped_scene("door_cabinet"), seed=0)
+    yield env
+    env.close()
+
+
+def _cup_poses(env) -> np.ndarray:
+    return np.array([env.part_pose(f"cup_{k}")[0] for k in (1, 2, 3)])
+
+
+def test_placement_is_reproducible_per_seed_and_inside_the_cabinet(door_env) -> None:
+    door_env.reseed(5)
+    door_env.reset()
+    first = _cup_poses(door_env)
+    door_env.reseed(6)
+    door_env.reset()
+    other = _cup_poses(door_env)
+    door_env.reseed(5)
+    door_env.reset()
+    assert np.allclose(_cup_poses(door_env), first)
+    assert not np.allclose(other, first)
+    graph = door_env.scene_graph()
+    assert {(r.child, r.parent) for r in graph.spatial("in")} == {
+        (f"cup_{k}", "cabinet") for k in (1, 2, 3)
+    }
+
+
+def test_scene_graph_follows_the_simulated_joint(door_env) -> None:
+    door_env.reset()
+    qadr = door_env.joint_qpos["door_hinge"]
+    door_env.sim.data.qpos[qadr] = -1.2
+    door_env.sim.forward()
+    graph = door_env.scene_graph()
+    assert graph.joints()[0].position == pytest.approx(-1.2)
+    handle_sim, _ = door_env.part_pose("door_handle")
+    assert graph.part("door_handle").position == pytest.approx(handle_sim.tolist(), abs=1e-6)
+    assert door_env.opened_fraction("door_hinge") == pytest.approx(0.75)
+
+
+def test_gym_envs_pass_the_checker_and_share_spaces() -> None:
+    drawer, door = open_drawer_env(max_steps=20), open_door_env(max_steps=20)
+    try:
+        check_env(drawer, skip_render_check=True)
+        check_env(door, skip_render_check=True)
+        assert drawer.observation_space == door.observation_space
+        assert drawer.action_space == door.action_space
+        obs, _ = drawer.reset(seed=0)
+        _, reward, terminated, truncated, info = drawer.step(np.zeros(7))
+        dist = float(np.linalg.norm(obs[11:14]))  # handle minus end effector
+        assert reward == pytest.approx(0.25 * (1 - np.tanh(10 * dist)), abs=0.01)
+        assert not terminated and info["opened_fraction"] < 0.7
+        for _ in range(19):
+            *_, terminated, truncated, _ = drawer.step(np.zeros(7))
+        assert truncated and not terminated
+    finally:
+        drawer.close()
+        door.close()
+
+
+def test_scene_without_a_handle_is_refused(tmp_path) -> None:
+    xml = tmp_path / "box.xml"
+    xml.write_text(
+        "<mujoco><worldbody><body name='table'><geom type='box' size='.4 .4 .025' "
+        "pos='0 0 -.025'/></body><body name='crate'><geom type='box' "
+        "size='.1 .1 .1' pos='0 0 .1'/></body></worldbody></mujoco>"
+    )
+    env = make_scene_env(xml)
+    try:
+        with pytest.raises(SimError, match="expected one handle fixed to a jointed body"):
+            find_handle(env.initial_graph)
+    finally:
+        env.close()
