@@ -35,6 +35,8 @@ query_app = typer.Typer(no_args_is_help=True, help="Queries of the state graph."
 experiment_app = typer.Typer(no_args_is_help=True, help="The paper's experiments.")
 app.add_typer(library_app, name="library")
 tactile_app = typer.Typer(no_args_is_help=True, help="Tactile contour extraction.")
+motion_app = typer.Typer(no_args_is_help=True, help="Motion planning on the scene's voxel map.")
+app.add_typer(motion_app, name="motion")
 app.add_typer(experiment_app, name="experiment")
 app.add_typer(tactile_app, name="tactile")
 library_app.add_typer(query_app, name="query")
@@ -346,6 +348,50 @@ def experiment_planning(
             f"correct, median {s['median_planning_ms']} ms"
         )
     console.print(f"wrote {js} and {png}")
+
+
+# ---- motion -----------------------------------------------------------------------------------
+@motion_app.command("plan")
+def motion_plan(
+    db: DbOption,
+    scene: Annotated[str, typer.Option(help="scene name in the library")],
+    start: Annotated[tuple[float, float, float], typer.Option(help="X Y Z, m, scene frame")],
+    goal: Annotated[tuple[float, float, float], typer.Option(help="X Y Z, m, scene frame")],
+    resolution: Annotated[float, typer.Option(help="voxel size, m")] = 0.01,
+    delta: Annotated[float, typer.Option(help="safety distance, m")] = 0.05,
+    gripper_radius: Annotated[float, typer.Option(help="end-effector radius, m")] = 0.03,
+    exclude: Annotated[list[str] | None, typer.Option(help="parts that are not obstacles")] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """A* path between two points, keeping the safety distance from the scene's parts."""
+    from skilltransfer.motion import build_voxel_map, plan_path
+
+    if not 0.001 <= resolution <= 0.2:
+        raise LibraryError("--resolution: expected 0.001 to 0.2 m")
+    if delta < 0 or gripper_radius < 0:
+        raise LibraryError("--delta and --gripper-radius must not be negative")
+    with open_library(db, create=False, read_only=True) as lib:
+        graph = lib.get_scene(scene)
+    for name in exclude or []:
+        graph.part(name)  # names the part when it does not exist
+    vmap = build_voxel_map(graph, resolution, gripper_radius, exclude=tuple(exclude or ()))
+    path = plan_path(vmap, start, goal, delta=delta)
+    result = {
+        "waypoints": [[round(float(x), 4) for x in p] for p in path.waypoints],
+        "length_m": round(path.length_m, 4),
+        "min_clearance_m": round(path.min_clearance_m, 4),
+        "collision_loss": path.collision_loss,
+        "planning_ms": round(path.planning_ms, 2),
+        "voxels": list(vmap.shape),
+    }
+    if as_json:
+        _print_json(result)
+    else:
+        console.print(
+            f"{len(path.waypoints)} waypoints, {path.length_m:.3f} m, clearance "
+            f"{path.min_clearance_m:.3f} m, loss {path.collision_loss:.2e}, "
+            f"{path.planning_ms:.1f} ms on {vmap.shape} voxels"
+        )
 
 
 # ---- tactile ----------------------------------------------------------------------------------
