@@ -7,18 +7,15 @@ distance (m). The heuristic is the straight-line distance to the goal (admissibl
 
 from __future__ import annotations
 
-import heapq
 import itertools
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from skilltransfer.motion._astar_core import astar_core
 from skilltransfer.motion.errors import NoPathError
 from skilltransfer.motion.voxels import VoxelMap
-
-OFFSETS = np.array([d for d in itertools.product((-1, 0, 1), repeat=3) if any(d)])
-STEP = np.linalg.norm(OFFSETS, axis=1)
 
 
 @dataclass
@@ -93,48 +90,31 @@ def plan_path(
             )
     shape = np.asarray(vmap.shape)
     strides = np.array([shape[1] * shape[2], shape[2], 1])
-    passable = (vmap.distance >= vmap.gripper_radius).ravel()
-    penalty = (weight * np.maximum(0.0, delta - vmap.distance) ** 2).ravel()
-    s, g = np.asarray(vmap.index(start)), np.asarray(vmap.index(goal))
-    s_id, g_id = int(s @ strides), int(g @ strides)
-    res = vmap.resolution
-    goal_c = g.astype(float)
-    best = {s_id: 0.0}
-    parent = {s_id: -1}
-    heap = [(float(np.linalg.norm(s - goal_c)) * res, 0.0, s_id)]
-    closed = set()
-    expanded = 0
-    while heap:
-        _, cost, cur = heapq.heappop(heap)
-        if cur in closed:
-            continue
-        if cur == g_id:
-            break
-        closed.add(cur)
-        expanded += 1
+    passable = np.ascontiguousarray((vmap.distance >= vmap.gripper_radius).ravel())
+    penalty = np.ascontiguousarray((weight * np.maximum(0.0, delta - vmap.distance) ** 2).ravel())
+    s_id = int(np.asarray(vmap.index(start)) @ strides)
+    g_id = int(np.asarray(vmap.index(goal)) @ strides)
+    parent, expanded, reached = astar_core(
+        passable,
+        penalty,
+        int(shape[0]),
+        int(shape[1]),
+        int(shape[2]),
+        s_id,
+        g_id,
+        vmap.resolution,
+        max_expansions,
+    )
+    if not reached:
         if expanded > max_expansions:
             raise NoPathError(f"search gave up after {max_expansions} expansions")
-        ijk = np.array([cur // strides[0], (cur // strides[1]) % shape[1], cur % shape[2]])
-        nb = ijk + OFFSETS
-        ok = np.all((nb >= 0) & (nb < shape), axis=1)
-        ids = nb[ok] @ strides
-        steps = STEP[ok]
-        keep = passable[ids]
-        ids, steps, nbk = ids[keep], steps[keep], nb[ok][keep]
-        new_cost = cost + steps * res + penalty[ids]
-        h = np.linalg.norm(nbk - goal_c, axis=1) * res
-        for nid, c, hh in zip(ids.tolist(), new_cost.tolist(), h.tolist(), strict=True):
-            if c < best.get(nid, np.inf):
-                best[nid] = c
-                parent[nid] = cur
-                heapq.heappush(heap, (c + hh, c, nid))
-    else:
         near = vmap.nearest_part(start)
         raise NoPathError(
             f"no collision-free path from {np.round(start, 3).tolist()} to "
             f"{np.round(goal, 3).tolist()}: enclosed"
             + (f" (nearest part {near!r})" if near else "")
         )
+    res = vmap.resolution
     chain = []
     node = g_id
     while node != -1:
