@@ -34,18 +34,23 @@ def main() -> None:
             opened = lib.obtain(scene, [(handle, "joint_position", "open")])  # cups reachable
             vmap = build_voxel_map(opened, 0.01)
             graph = opened
-            cups = [np.asarray(p.center) + [0, 0, 0.15] for p in graph.parts if p.movable]
-            queries = [*[(HOME, c) for c in cups],
-                       *[(c, np.array([-0.15, -0.25, 0.15])) for c in cups]]
+            cups = [np.asarray(p.center) + np.array([0, 0, 0.15]) for p in graph.parts if p.movable]
+            queries = [
+                *[(HOME, c) for c in cups],
+                *[(c, np.array([-0.15, -0.25, 0.15])) for c in cups],
+            ]
             for _ in range(5):
                 for a, b in queries:
                     times.append(plan_path(vmap, a, b, delta=0.03).planning_ms)
             detour = plan_path(vmap, HOME, [0.35, 0.0, 0.15], delta=0.03)
-            out[scene] = {"voxels": list(vmap.shape), "queries": len(queries),
-                          "median_ms": round(statistics.median(times), 2),
-                          "max_ms": round(max(times), 2),
-                          "detour_behind_cabinet_ms": round(detour.planning_ms, 1),
-                          "detour_length_m": round(detour.length_m, 3)}
+            out[scene] = {
+                "voxels": list(vmap.shape),
+                "queries": len(queries),
+                "median_ms": round(statistics.median(times), 2),
+                "max_ms": round(max(times), 2),
+                "detour_behind_cabinet_ms": round(detour.planning_ms, 1),
+                "detour_length_m": round(detour.length_m, 3),
+            }
     print(json.dumps(out, indent=2))
 
 
