@@ -37,6 +37,8 @@ app.add_typer(library_app, name="library")
 tactile_app = typer.Typer(no_args_is_help=True, help="Tactile contour extraction.")
 motion_app = typer.Typer(no_args_is_help=True, help="Motion planning on the scene's voxel map.")
 app.add_typer(motion_app, name="motion")
+baseline_app = typer.Typer(no_args_is_help=True, help="The SAC direct-transfer baseline.")
+app.add_typer(baseline_app, name="baseline")
 app.add_typer(experiment_app, name="experiment")
 app.add_typer(tactile_app, name="tactile")
 library_app.add_typer(query_app, name="query")
@@ -392,6 +394,49 @@ def motion_plan(
             f"{path.min_clearance_m:.3f} m, loss {path.collision_loss:.2e}, "
             f"{path.planning_ms:.1f} ms on {vmap.shape} voxels"
         )
+
+
+# ---- SAC baseline -----------------------------------------------------------------------------
+@baseline_app.command("train-sac")
+def baseline_train_sac(
+    steps: Annotated[int, typer.Option(help="environment steps")] = 50_000,
+    out: Annotated[Path, typer.Option(help="output directory")] = Path("runs/sac"),
+    episode_steps: Annotated[int, typer.Option(help="steps per episode")] = 250,
+    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+) -> None:
+    """Train SAC on "open the drawer"; saves model.zip and the training curve."""
+    from skilltransfer.experiments.sac_baseline import train_sac
+
+    if steps < 1 or episode_steps < 1:
+        raise LibraryError("--steps and --episode-steps must be positive")
+    curve = train_sac(steps, out, episode_steps=episode_steps, seed=seed)
+    rewards = curve["episode_rewards"]
+    console.print(
+        f"trained {steps} steps, {len(rewards)} episodes; last episode reward "
+        f"{rewards[-1] if rewards else float('nan'):.2f}; wrote {out}"
+    )
+
+
+@baseline_app.command("evaluate")
+def baseline_evaluate(
+    model: Annotated[Path, typer.Option(help="model.zip from train-sac")],
+    env: Annotated[str, typer.Option(help="drawer | door")] = "door",
+    episodes: Annotated[int, typer.Option(help="episodes")] = 10,
+    episode_steps: Annotated[int, typer.Option(help="steps per episode")] = 250,
+    as_json: JsonFlag = False,
+) -> None:
+    """Run a trained SAC policy as is on the drawer or the door; count successes."""
+    from skilltransfer.experiments.sac_baseline import evaluate
+
+    if env not in ("drawer", "door"):
+        raise LibraryError(f"--env: expected drawer or door, not {env!r}")
+    if not model.is_file():
+        raise LibraryError(f"{model}: no saved SAC model")
+    result = evaluate(model, env, episodes, episode_steps)
+    if as_json:
+        _print_json(result)
+    else:
+        console.print(result)
 
 
 # ---- tactile ----------------------------------------------------------------------------------
