@@ -16,6 +16,7 @@ from typing import Any
 from rich.console import Console
 from rich.progress import track
 
+from skilltransfer.experiments.figures import pyplot, save
 from skilltransfer.experiments.scene_variants import Variant, planning_variants
 from skilltransfer.library import (
     REFERENCE_SCENE,
@@ -135,10 +136,7 @@ def run_planning(
 
 def write_results(result: dict[str, Any], out_dir: Path) -> tuple[Path, Path]:
     """``planning.json`` and a bar chart ``planning.png`` of valid/correct shares."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     out_dir.mkdir(parents=True, exist_ok=True)
     js = out_dir / "planning.json"
@@ -158,8 +156,5 @@ def write_results(result: dict[str, Any], out_dir: Path) -> tuple[Path, Path]:
     ax.set_ylabel(f"share of {result['summary'][planners[0]]['scenes']} scenes")
     ax.legend()
     ax.set_title("Task-level transfer to generated scenes")
-    fig.tight_layout()
-    png = out_dir / "planning.png"
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    png = save(fig, out_dir / "planning.png", dpi=120)
     return js, png

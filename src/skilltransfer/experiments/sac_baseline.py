@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from skilltransfer.experiments.figures import pyplot, save
 from skilltransfer.sim.gym_envs import OpenArticulatedEnv, open_door_env, open_drawer_env
 
 ENVS = {"drawer": open_drawer_env, "door": open_door_env}
@@ -57,10 +58,7 @@ def train_sac(
 
 
 def _plot_curve(rewards: list[float], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(5, 3))
     ax.plot(rewards, lw=0.8, label="episode reward")
@@ -75,9 +73,7 @@ def _plot_curve(rewards: list[float], path: Path) -> None:
     ax.set_ylabel("reward")
     ax.set_title("SAC on open the drawer")
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path)
 
 
 def evaluate(

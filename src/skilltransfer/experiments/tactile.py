@@ -22,6 +22,7 @@ import numpy as np
 from rich.console import Console
 from rich.progress import Progress
 
+from skilltransfer.experiments.figures import pyplot, save
 from skilltransfer.tactile import check_frame, extract, load_frame, overlay
 from skilltransfer.tactile.contour import FIXED_THRESHOLDS, HIGH_FACTOR, LOW_FACTOR
 from skilltransfer.tactile.metrics import angle_error_deg, contour_rmse, fit_circle
@@ -193,10 +194,7 @@ def run_tactile(
 
 def write_tactile(result: dict[str, Any], examples: list, out_dir: Path) -> tuple[Path, Path]:
     """``tactile.json`` and ``tactile.png`` (RMSE bars and example overlays)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     out_dir.mkdir(parents=True, exist_ok=True)
     js = out_dir / "tactile.json"
@@ -224,8 +222,5 @@ def write_tactile(result: dict[str, Any], examples: list, out_dir: Path) -> tupl
         sub.imshow(img)
         sub.set_title(kind, fontsize=7)
         sub.axis("off")
-    fig.tight_layout()
-    png = out_dir / "tactile.png"
-    fig.savefig(png, dpi=110)
-    plt.close(fig)
+    png = save(fig, out_dir / "tactile.png", dpi=110)
     return js, png
