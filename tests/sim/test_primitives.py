@@ -77,3 +77,19 @@ def test_primitives_name_no_scene_part() -> None:
         for p in scene_from_mjcf(shipped_scene(s)).parts
     }
     assert [n for n in names if f"'{n}'" in text or f'"{n}"' in text] == []
+
+
+def test_pull_primitive_swings_the_door_open(tmp_path: Path) -> None:
+    with open_library(tmp_path / "lib") as lib:
+        lib.put_scene(scene_from_mjcf(shipped_scene("door_cabinet")))
+        env = make_scene_env(shipped_scene("door_cabinet"), seed=3)
+        try:
+            prims = Primitives(env)
+            assert prims.home().ok
+            for action in ("approach", "grasp", "pull", "release"):
+                req = lib.require("door_cabinet", action, "gripper", "door_handle")
+                result = getattr(prims, action)(req)
+                assert result.ok, (action, result.reason)
+            assert env.opened_fraction("door_hinge") >= 0.7
+        finally:
+            env.close()

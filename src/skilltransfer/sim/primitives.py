@@ -112,9 +112,23 @@ class Primitives:
         closing = np.cross([0.0, 0.0, -1.0], bar)
         closing /= np.linalg.norm(closing)
         a0, c0 = np.array([0.0, 0.0, -1.0]), self.closing_at_start
-        target = np.column_stack([[0, 0, -1.0], closing, np.cross([0, 0, -1.0], closing)])
         start = np.column_stack([a0, c0, np.cross(a0, c0)])
-        return Rotation.from_matrix(target @ start.T) * self.down
+        turn = Rotation.identity()
+        if req.joint is not None and req.joint.joint_type == "hinge":  # the wrist turns with it
+            turn = Rotation.from_rotvec(
+                np.asarray(req.joint.axis) * (req.joint.open_position - req.joint.position)
+            )
+        best, best_cost = None, np.inf
+        for sign in (1.0, -1.0):  # the fingers are symmetric: take the smaller wrist rotation
+            c = sign * closing
+            target = np.column_stack([a0, c, np.cross(a0, c)])
+            rot = Rotation.from_matrix(target @ start.T) * self.down
+            cost = max(
+                (rot * self.down.inv()).magnitude(), (turn * rot * self.down.inv()).magnitude()
+            )
+            if cost < best_cost:
+                best, best_cost = rot, cost
+        return best
 
     # ---- the vocabulary ----------------------------------------------------------------------
     def home(self) -> Outcome:
