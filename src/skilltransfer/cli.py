@@ -41,6 +41,8 @@ baseline_app = typer.Typer(no_args_is_help=True, help="The SAC direct-transfer b
 app.add_typer(baseline_app, name="baseline")
 app.add_typer(experiment_app, name="experiment")
 app.add_typer(tactile_app, name="tactile")
+sim_app = typer.Typer(no_args_is_help=True, help="The simulated world (robosuite on MuJoCo).")
+app.add_typer(sim_app, name="sim")
 library_app.add_typer(query_app, name="query")
 console = Console()
 
@@ -508,6 +510,75 @@ def experiment_tactile(
     console.print(f"ball presses: {result['ball_presses']}")
     console.print(f"real contact: {result['real_contact']}")
     console.print(f"wrote {js} and {png}")
+
+
+# ---- simulation -------------------------------------------------------------------------------
+def _subtask_printer(as_json: bool):
+    def show(r) -> None:
+        if as_json:
+            return
+        mark = "[green]ok[/]" if r.ok else f"[red]failed[/]: {r.reason}"
+        console.print(f"{r.order:>3} {r.action:<9} {r.actor:<8} {r.target:<14} {mark}")
+
+    return show
+
+
+def _write_media(recorder, video: Path | None, frames: Path | None) -> None:
+    if recorder is None:
+        return
+    if video is not None:
+        recorder.write_mp4(video)
+        console.print(f"wrote {video}", style="dim") if not sys.stdout.isatty() else None
+    if frames is not None:
+        recorder.write_frames(frames)
+
+
+@sim_app.command("run-reference")
+def sim_run_reference(
+    scene: Annotated[Path, typer.Option(help="MJCF scene file")],
+    task: Annotated[Path, typer.Option(help="task file (YAML) for that scene")],
+    seed: Annotated[int, typer.Option(help="seed of the object placement")] = 0,
+    db: Annotated[
+        Path | None, typer.Option("--db", help="library directory (default: temp)")
+    ] = None,
+    video: Annotated[Path | None, typer.Option(help="write an mp4 of the episode")] = None,
+    frames: Annotated[Path | None, typer.Option(help="write the frames as PNGs here")] = None,
+    straight_line: Annotated[bool, typer.Option(help="straight lines instead of A*")] = False,
+    as_json: JsonFlag = False,
+) -> None:
+    """Execute a known task in simulation step by step (Obtain applied with measured state)."""
+    from skilltransfer.library.task import check_task
+    from skilltransfer.sim.episode import run_episode
+
+    graph = scene_from_mjcf(scene)
+    known = load_task_file(task)
+    if known.scene != graph.name:
+        raise LibraryError(f"{task}: task is for scene {known.scene!r}, not {graph.name!r}")
+    known = check_task(known, graph, where=str(task))
+    directory = db or Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
+    with open_library(directory) as lib:
+        report, recorder, env = run_episode(
+            lib,
+            scene,
+            known.subtasks,
+            seed,
+            straight_line=straight_line,
+            record=video is not None or frames is not None,
+            on_subtask=_subtask_printer(as_json),
+        )
+        env.close()
+    _write_media(recorder, video, frames)
+    if as_json:
+        _print_json(report.summary())
+    else:
+        o = report.opened
+        console.print(
+            f"success: {report.success}; opened: "
+            + (f"{o.joint} {100 * o.fraction:.0f}%" if o else "-")
+            + f"; stacked: {report.stacked} ({report.cups_stacked}/{report.cups} cups)"
+        )
+    if not report.success:
+        raise typer.Exit(1)
 
 
 # ---- main job ---------------------------------------------------------------------------------

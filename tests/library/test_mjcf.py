@@ -66,7 +66,7 @@ def test_cups_are_in_their_containers(drawer_xml: Path, door_xml: Path) -> None:
 def test_part_geometry_and_relative_pose(drawer_xml: Path) -> None:
     g = scene_from_mjcf(drawer_xml)
     cup = g.part("cup_1")
-    assert cup.position == pytest.approx([0.21, -0.08, 0.0715])
+    assert cup.position == pytest.approx([0.30, -0.08, 0.0715])
     assert cup.orientation == pytest.approx([1, 0, 0, 0])
     assert cup.half_extents[2] == pytest.approx(0.04)
     assert cup.mass == pytest.approx(0.12)

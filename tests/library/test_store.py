@@ -22,7 +22,7 @@ from skilltransfer.library import store as store_module
 def test_require_returns_handle_pose_and_joint(library: LadybugStore) -> None:
     r = library.require("drawer_cabinet", "grasp", "gripper", "drawer_handle")
     assert r.target_part.name == "drawer_handle"
-    assert r.target_part.position == pytest.approx([0.025, 0.0, 0.176])
+    assert r.target_part.position == pytest.approx([0.09, 0.0, 0.176])
     assert r.target_part.half_extents[1] > 0.05  # a bar along y
     assert r.joint is not None and r.joint.joint == "drawer_slide"
     assert r.joint.joint_type == "slide" and r.attached_to == "drawer"
@@ -57,7 +57,7 @@ def test_obtain_changes_what_the_next_require_sees(library: LadybugStore) -> Non
     assert dx == pytest.approx(-0.24)
     assert after.actor_state["holding"] == "drawer_handle"
     cup = library.require("drawer_cabinet", "approach", "gripper", "cup_1").target_part
-    assert cup.position[0] == pytest.approx(0.21 - 0.24)
+    assert cup.position[0] == pytest.approx(0.30 - 0.24)
 
 
 def test_obtain_with_measurement_uses_the_measured_state(library: LadybugStore) -> None:

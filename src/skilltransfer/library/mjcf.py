@@ -72,7 +72,7 @@ def scene_from_model(model: mujoco.MjModel, name: str, source: str = "") -> Scen
         if bname == GRIPPER:
             raise SceneFileError(f"{where}: body name {GRIPPER!r} is reserved for the robot")
         movable, joints = _joints_of(model, b, where)
-        boxes = _geom_boxes(model, data, b)
+        boxes, local_boxes = _geom_boxes(model, data, b)
         pos, q = data.xpos[b].copy(), data.xquat[b].copy()
         if boxes:
             lo = np.min([bx.lower for bx in boxes], axis=0)
@@ -92,6 +92,7 @@ def scene_from_model(model: mujoco.MjModel, name: str, source: str = "") -> Scen
                 mass=float(model.body_mass[b]),
                 movable=movable,
                 geoms=boxes,
+                local_geoms=local_boxes,
             )
         )
         parent = int(model.body_parentid[b])
@@ -178,16 +179,30 @@ def _joint_relation(
     )
 
 
-def _geom_boxes(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> list[Box]:
-    """World AABB of each non-plane geom of a body (from MuJoCo's local ``geom_aabb``)."""
-    boxes = []
+def _geom_boxes(
+    model: mujoco.MjModel, data: mujoco.MjData, body: int
+) -> tuple[list[Box], list[Box]]:
+    """AABBs of each colliding, non-plane geom of a body (from MuJoCo's ``geom_aabb``): in the
+    world frame, and in the body frame (purely visual geoms, contype = conaffinity = 0, are
+    left out)."""
+    boxes, local = [], []
+    body_rot = data.xmat[body].reshape(3, 3)
     adr, num = int(model.body_geomadr[body]), int(model.body_geomnum[body])
     for g in range(adr, adr + max(num, 0)):
         if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE:
+            continue
+        if model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0:
             continue
         local_c, local_h = model.geom_aabb[g, :3], model.geom_aabb[g, 3:]
         rot = data.geom_xmat[g].reshape(3, 3)
         center = data.geom_xpos[g] + rot @ local_c
         half = np.abs(rot) @ local_h
         boxes.append(Box(center=_r(center), half_extents=_r(half)))
-    return boxes
+        in_body = body_rot.T @ rot
+        local.append(
+            Box(
+                center=_r(body_rot.T @ (center - data.xpos[body])),
+                half_extents=_r(np.abs(in_body) @ local_h),
+            )
+        )
+    return boxes, local

@@ -38,6 +38,7 @@ NODE_TABLES: dict[str, dict[str, str]] = {
         "mass": "DOUBLE",
         "movable": "BOOLEAN",
         "geoms": "DOUBLE[]",
+        "local_geoms": "DOUBLE[]",
     },
     "Fact": {
         "name": "STRING",
@@ -125,6 +126,7 @@ def state_key(scene: str, state: tuple[str, str, str]) -> str:
 
 def part_props(scene: str, p: Part) -> dict[str, Any]:
     geoms = [x for b in p.geoms for x in (*b.center, *b.half_extents)]
+    local = [x for b in p.local_geoms for x in (*b.center, *b.half_extents)]
     return {
         "name": part_key(scene, p.name),
         "scene": scene,
@@ -138,6 +140,7 @@ def part_props(scene: str, p: Part) -> dict[str, Any]:
         "mass": float(p.mass),
         "movable": p.movable,
         "geoms": [float(x) for x in geoms],
+        "local_geoms": [float(x) for x in local],
     }
 
 
@@ -250,12 +253,16 @@ def task_rows(t: Task, part_names: set[str]) -> Rows:
 
 
 # ---- rows -> models -----------------------------------------------------------------------
-def part_from_props(props: dict[str, Any]) -> Part:
-    flat = props["geoms"] or []
-    boxes = [
+def _boxes(flat: list[float] | None) -> list[Box]:
+    flat = flat or []
+    return [
         Box(center=flat[i : i + 3], half_extents=flat[i + 3 : i + 6])
         for i in range(0, len(flat), 6)
     ]
+
+
+def part_from_props(props: dict[str, Any]) -> Part:
+    boxes = _boxes(props["geoms"])
     return Part(
         name=props["body"],
         category=props["category"],
@@ -267,6 +274,7 @@ def part_from_props(props: dict[str, Any]) -> Part:
         mass=props["mass"],
         movable=props["movable"],
         geoms=boxes,
+        local_geoms=_boxes(props.get("local_geoms")),
     )
 
 

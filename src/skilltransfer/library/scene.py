@@ -50,6 +50,11 @@ class Part(BaseModel):
     mass: float = Field(description="body mass, kg")
     movable: bool = Field(description="a free body (freejoint): an object the robot can pick")
     geoms: list[Box] = Field(default_factory=list, description="world AABB of each collision geom")
+    local_geoms: list[Box] = Field(
+        default_factory=list,
+        description="the same geoms' AABBs in the body frame (world AABBs are recomputed from "
+        "them when the part moves, so rotations do not inflate them)",
+    )
 
     @property
     def box(self) -> Box:

@@ -201,6 +201,14 @@ def _carried(graph: SceneGraph, names: list[str]) -> list[str]:
 def _transform_part(part: Part, rot: np.ndarray, shift: np.ndarray) -> None:
     part.position = (rot @ np.asarray(part.position) + shift).tolist()
     part.orientation = quat(Rotation.from_matrix(rot) * rotation(part.orientation)).tolist()
+    if part.local_geoms and len(part.local_geoms) == len(part.geoms):  # rigid, from the body
+        body = rotation(part.orientation).as_matrix()
+        pos = np.asarray(part.position)
+        part.geoms = [_transform_box(b, body, pos) for b in part.local_geoms]
+        lo = np.min([g.lower for g in part.geoms], axis=0)
+        hi = np.max([g.upper for g in part.geoms], axis=0)
+        part.center, part.half_extents = ((lo + hi) / 2).tolist(), ((hi - lo) / 2).tolist()
+        return
     part.geoms = [_transform_box(b, rot, shift) for b in part.geoms]
     box = _transform_box(part.box, rot, shift)
     part.center, part.half_extents = box.center, box.half_extents

@@ -4,7 +4,10 @@ Every voxel whose centre lies in a part's geom box (world-axis-aligned, from the
 occupied and labelled with that part; the table top (z < 0) is occupied by the support. The
 distance field holds, for each voxel, the distance (m) to the nearest occupied voxel
 (``scipy.ndimage.distance_transform_edt``). The end effector is a sphere of radius
-``gripper_radius``: voxels closer than that to an obstacle are not traversable.
+``gripper_radius``: voxels closer than that to an obstacle are not traversable. With
+``tool_height`` > 0 the end effector is a vertical capsule from the point up that far (the hand
+and wrist above the fingertips): every obstacle is extruded downwards by ``tool_height``, so
+the distance field holds the distance from the capsule's axis segment to the nearest obstacle.
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ class VoxelMap:
     distance: np.ndarray
     """Distance (m) from each voxel centre to the nearest occupied voxel centre."""
     gripper_radius: float
+    tool_height: float = 0.0
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -76,6 +80,7 @@ def build_voxel_map(
     exclude: tuple[str, ...] = (),
     margin: float = 0.15,
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
+    tool_height: float = 0.0,
 ) -> VoxelMap:
     """Voxelise the scene's geoms; parts in ``exclude`` (e.g. the target) are not obstacles."""
     if resolution <= 0:
@@ -108,10 +113,21 @@ def build_voxel_map(
         floor[floor == FREE] = names.index(support[0]) if support else len(names)
         if not support:
             names.append("table")
+    if tool_height > 0:  # a capsule up to tool_height collides where an obstacle is above
+        occupied = owner != FREE
+        extruded = occupied.copy()
+        for k in range(1, int(np.ceil(tool_height / resolution)) + 1):
+            extruded[:, :, :-k] |= occupied[:, :, k:]
+        below_obstacle = extruded & ~occupied
+        owner = owner.copy()
+        # label each extruded voxel with the part above it (the nearest one up the column)
+        for k in range(1, int(np.ceil(tool_height / resolution)) + 1):
+            fill = below_obstacle[:, :, :-k] & (owner[:, :, :-k] == FREE) & occupied[:, :, k:]
+            owner[:, :, :-k][fill] = owner[:, :, k:][fill]
     free = owner == FREE
     distance = (
         ndimage.distance_transform_edt(free) * resolution
         if (~free).any()
         else np.full(shape, np.inf)
     )
-    return VoxelMap(lo, resolution, owner, names, distance, gripper_radius)
+    return VoxelMap(lo, resolution, owner, names, distance, gripper_radius, tool_height)

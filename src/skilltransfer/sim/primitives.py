@@ -15,8 +15,15 @@ from pydantic import BaseModel
 from scipy.spatial.transform import Rotation
 
 from skilltransfer.library.require import RequireResult
+from skilltransfer.library.scene import SceneGraph
+from skilltransfer.motion.astar import plan_path
+from skilltransfer.motion.errors import MotionError
 from skilltransfer.motion.goals import grasp_point
+from skilltransfer.motion.grasps import top_down_grasp
+from skilltransfer.motion.trajectory import Trajectory, make_trajectory
+from skilltransfer.motion.voxels import build_voxel_map
 from skilltransfer.sim.errors import SimError
+from skilltransfer.sim.gripper import FOOTPRINT, HAND_HEIGHT, HAND_RADIUS
 
 OPEN, CLOSE = -1.0, 1.0
 POS_SCALE = 0.05
@@ -24,9 +31,28 @@ POS_SCALE = 0.05
 ROT_SCALE = 0.5
 """rad per unit of OSC_POSE orientation action."""
 PREGRASP_HEIGHT = 0.12
-UP = np.array([0.0, 0.0, PREGRASP_HEIGHT])
+Z = np.array([0.0, 0.0, 1.0])
+UP = PREGRASP_HEIGHT * Z
 """Offset of the pre-grasp (and retreat) point above the grasp point, m."""
 HOME = np.array([-0.2, 0.0, 0.3])
+SAFETY_DISTANCE = 0.07
+"""m: delta of the collision loss for the hand's paths."""
+V_MAX, A_MAX = 0.3, 0.6
+"""Velocity (m/s) and acceleration (m/s^2) limits of the timed trajectories."""
+SET_DOWN_GAP = 0.004
+"""m left between a carried object and the surface it is set on before the fingers open."""
+
+
+def free_above(vmap, point, max_rise: float = 0.3) -> np.ndarray | None:
+    """The lowest point straight above ``point`` (within ``max_rise`` m) outside every part's
+    safety margin on ``vmap``, or None."""
+    for dz in np.arange(0.0, max_rise + 1e-9, vmap.resolution):
+        p = np.asarray(point, float) + np.array([0.0, 0.0, dz])
+        if not vmap.inside(p):
+            return None
+        if vmap.blocking_part(p) is None:
+            return p
+    return None
 
 
 class Outcome(BaseModel):
@@ -38,14 +64,25 @@ class Outcome(BaseModel):
 class Primitives:
     """The paper's action vocabulary as controllers on a :func:`make_scene_env` environment."""
 
-    def __init__(self, env):
+    def __init__(self, env, graph=None, straight_line: bool = False):
+        """``graph``: a callable returning the current scene graph (default: the simulator's);
+        ``straight_line``: move between poses on straight lines instead of A* paths."""
         self.env = env
+        self.graph = graph or env.scene_graph
+        self.straight_line = straight_line
+        self.trace: list[np.ndarray] = []
+        """End-effector positions after every control step, scene frame, m."""
+        self.trajectories: list[Trajectory] = []
+        self.on_step = None
+        """Called after every control step (a video recorder, a progress bar)."""
         _, q = env.eef_pose()
         self.down = Rotation.from_quat(q, scalar_first=True)  # the start pose points down
         self.closing_at_start = np.array([0.0, 1.0, 0.0])  # fingers close along world y there
         self.grip = OPEN
         self.grasp_rotation = self.down
         self.held: str | None = None
+        self.in_hand: np.ndarray | None = None
+        """Held object's centre minus the end-effector position at pick time, m."""
 
     # ---- low level ---------------------------------------------------------------------------
     def _act(self, target: np.ndarray, rot: Rotation, grip: float, speed: float = 1.0) -> float:
@@ -56,7 +93,11 @@ class Primitives:
         action[3:6] = np.clip(err / ROT_SCALE, -1.0, 1.0)
         action[6] = grip
         self.env.step(action)
-        return float(np.linalg.norm(target - self.env.eef_pose()[0]))
+        if self.on_step is not None:
+            self.on_step()
+        now = self.env.eef_pose()[0]
+        self.trace.append(now)
+        return float(np.linalg.norm(target - now))
 
     def move_to(
         self,
@@ -73,12 +114,89 @@ class Primitives:
             if self._act(target, rot, self.grip, speed) < tol:
                 return Outcome(ok=True, steps=k + 1)
         dist = float(np.linalg.norm(target - self.env.eef_pose()[0]))
+        blocked = self.gripper_contacts()
         return Outcome(
             ok=False,
             reason=f"not reached: {dist:.3f} m from "
-            f"{np.round(target, 3).tolist()} after {max_steps} steps",
+            f"{np.round(target, 3).tolist()} after {max_steps} steps"
+            + (f" (the gripper touches {', '.join(map(repr, blocked))})" if blocked else ""),
             steps=max_steps,
         )
+
+    def travel(
+        self, goal, exclude: tuple[str, ...] = (), tol: float = 0.006, from_above: bool = False
+    ) -> Outcome:
+        """Move to ``goal`` along a timed trajectory: an A* path on the voxel map of the current
+        scene graph for the hand (and the object it holds), or a straight line. A start inside
+        the safety margin of a part is left straight upwards first; with ``from_above``, a goal
+        inside it is reached from the first free point straight above it."""
+        goal = np.asarray(goal, float)
+        eef, _ = self.env.eef_pose()
+        vmap, radius = None, HAND_RADIUS
+        if self.straight_line:
+            return self.line(goal, tol=tol)
+        else:
+            graph = self._graph()
+            offset, height, skip = np.zeros(3), HAND_HEIGHT, tuple(exclude)
+            if self.held is not None and self.in_hand is not None:  # plan for the held object
+                held = graph.part(self.held)
+                offset = self.in_hand - [0.0, 0.0, held.half_extents[2]]  # its bottom
+                height -= offset[2]
+                radius = max(radius, float(max(held.half_extents[:2])) + 0.01)
+                skip = (*skip, self.held)
+            vmap = build_voxel_map(graph, gripper_radius=radius, exclude=skip, tool_height=height)
+            start, end = eef + offset, goal + offset
+            if vmap.inside(start) and vmap.blocking_part(start) is not None:  # rise out first
+                free = free_above(vmap, start)
+                if free is None:
+                    return Outcome(
+                        ok=False, reason=f"no path: boxed in by {vmap.blocking_part(start)!r}"
+                    )
+                self.line(free - offset + [0.0, 0.0, 0.02], tol=0.01)
+                start = self.env.eef_pose()[0] + offset
+            final = None
+            if vmap.inside(end) and vmap.blocking_part(end) is not None and from_above:
+                final, end = goal, free_above(vmap, end)
+                if end is None:
+                    return Outcome(
+                        ok=False,
+                        reason=f"no path: {np.round(goal, 3).tolist()} has no free space above it",
+                    )
+                goal = end - offset
+            try:
+                path = plan_path(vmap, start, end, delta=SAFETY_DISTANCE)
+            except MotionError as exc:
+                return Outcome(ok=False, reason=f"no path: {exc}")
+            points = path.waypoints - offset
+            vmap.origin = vmap.origin - offset  # the same map, in end-effector coordinates
+            if final is not None:
+                traj = make_trajectory(points, vmap, required=radius, v_max=V_MAX, a_max=A_MAX)
+                self.trajectories.append(traj)
+                above = self._follow(traj, goal, 0.01)
+                if not above.ok:
+                    return above
+                down = self.line(final, tol=tol, v_max=0.15)
+                return down.model_copy(update={"steps": above.steps + down.steps})
+        traj = make_trajectory(points, vmap, required=radius, v_max=V_MAX, a_max=A_MAX)
+        self.trajectories.append(traj)
+        return self._follow(traj, goal, tol)
+
+    def line(self, goal, tol: float = 0.006, v_max: float = V_MAX) -> Outcome:
+        """Move to ``goal`` on a timed straight line (short moves: descents, lifts, retreats)."""
+        goal = np.asarray(goal, float)
+        eef, _ = self.env.eef_pose()
+        traj = make_trajectory(np.array([eef, goal]), v_max=v_max, a_max=A_MAX)
+        return self._follow(traj, goal, tol)
+
+    def _follow(self, traj: Trajectory, goal: np.ndarray, tol: float) -> Outcome:
+        dt = self.env.control_timestep
+        steps = 0
+        for t in np.arange(dt, traj.duration + dt / 2, dt):
+            target = np.array([np.interp(t, traj.times, traj.points[:, k]) for k in range(3)])
+            self._act(target, self.grasp_rotation, self.grip)
+            steps += 1
+        final = self.move_to(goal, tol=tol, max_steps=120)
+        return final.model_copy(update={"steps": steps + final.steps})
 
     def set_gripper(self, command: float, steps: int = 25) -> None:
         self.grip = command
@@ -86,6 +204,25 @@ class Primitives:
         rot = Rotation.from_quat(q, scalar_first=True)
         for _ in range(steps):
             self._act(eef, rot, command)
+
+    def gripper_contacts(self) -> list[str]:
+        """Scene parts the gripper (or the object it holds) touches, other than the held one."""
+        sim = self.env.sim
+        m, d = sim.model._model, sim.data._data
+        names = {b: n for n, b in self.env.body_ids.items()}
+        held = self.env.body_ids.get(self.held) if self.held else None
+        found = set()
+        for i in range(d.ncon):
+            c = d.contact[i]
+            for mine, other in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
+                body = m.geom_bodyid[other]
+                if (
+                    body in names
+                    and body != held
+                    and ("gripper0" in m.geom(mine).name or m.geom_bodyid[mine] == held)
+                ):
+                    found.add(names[body])
+        return sorted(found)
 
     def touching(self, part: str) -> bool:
         """Whether a finger pad of the gripper touches ``part``'s geoms (simulator contacts)."""
@@ -110,16 +247,24 @@ class Primitives:
         extents = np.asarray(geom.half_extents if geom else req.target_part.half_extents)
         bar = np.eye(3)[int(np.argmax(extents[:2]))]
         closing = np.cross([0.0, 0.0, -1.0], bar)
-        closing /= np.linalg.norm(closing)
-        a0, c0 = np.array([0.0, 0.0, -1.0]), self.closing_at_start
-        start = np.column_stack([a0, c0, np.cross(a0, c0)])
         turn = Rotation.identity()
         if req.joint is not None and req.joint.joint_type == "hinge":  # the wrist turns with it
             turn = Rotation.from_rotvec(
                 np.asarray(req.joint.axis) * (req.joint.open_position - req.joint.position)
             )
-        best, best_cost = None, np.inf
-        for sign in (1.0, -1.0):  # the fingers are symmetric: take the smaller wrist rotation
+        return self.closing_rotation(closing, turn)
+
+    def closing_rotation(self, closing, turn: Rotation | None = None) -> Rotation:
+        """Gripper pointing down with the fingers closing along ``closing`` (horizontal); of the
+        two symmetric finger assignments, the one with the smaller wrist turn (also after
+        ``turn``, the rotation the wrist makes during the primitive)."""
+        closing = np.asarray(closing, float)
+        closing = closing / np.linalg.norm(closing)
+        turn = turn or Rotation.identity()
+        a0, c0 = np.array([0.0, 0.0, -1.0]), self.closing_at_start
+        start = np.column_stack([a0, c0, np.cross(a0, c0)])
+        best, best_cost = self.down, np.inf
+        for sign in (1.0, -1.0):
             c = sign * closing
             target = np.column_stack([a0, c, np.cross(a0, c)])
             rot = Rotation.from_matrix(target @ start.T) * self.down
@@ -137,13 +282,15 @@ class Primitives:
 
     def approach(self, req: RequireResult) -> Outcome:
         """Pre-grasp above the target's grasp point, then down onto it (fingers open)."""
+        if req.target_part.movable:
+            return self._approach_object(req)
         point = grasp_point(req)
         self.grasp_rotation = self.top_down(req)
         self.grip = OPEN
-        above = self.move_to(point + UP, max_steps=250)
+        above = self.travel(point + UP, exclude=(req.target,))
         if not above.ok:
-            return above
-        down = self.move_to(point, tol=0.006, max_steps=200, speed=0.4)
+            return above.model_copy(update={"reason": f"approach {req.target}: {above.reason}"})
+        down = self.line(point, v_max=0.15)
         return (
             down
             if down.ok
@@ -208,4 +355,109 @@ class Primitives:
         self.set_gripper(OPEN, steps=15)
         self.held = None
         eef, _ = self.env.eef_pose()
-        return self.move_to(eef + UP, tol=0.01, max_steps=80)
+        return self.line(eef + UP, tol=0.01)
+
+    # ---- free objects ------------------------------------------------------------------------
+    def _approach_object(self, req: RequireResult) -> Outcome:
+        try:
+            grasp = top_down_grasp(
+                self._graph(), req.target, FOOTPRINT, preferred=self.closing_at_start
+            )
+        except MotionError as exc:
+            return Outcome(ok=False, reason=f"approach {req.target}: {exc}")
+        self.grasp_rotation = self.closing_rotation(grasp.closing)
+        self.grip = OPEN
+        center = self.env.part_pose(req.target)[0]  # where the object is now
+        center = center + (np.asarray(req.target_part.center) - req.target_part.position)
+        above = self.travel(center + UP, exclude=(req.target,), from_above=True)
+        if not above.ok:
+            return Outcome(ok=False, reason=f"approach {req.target}: {above.reason}")
+        down = self.line(center, v_max=0.15)
+        if not down.ok:
+            return Outcome(ok=False, reason=f"approach {req.target}: {down.reason}")
+        return Outcome(ok=True, steps=above.steps + down.steps)
+
+    def _graph(self) -> SceneGraph:
+        return self.graph()
+
+    def pick(self, req: RequireResult) -> Outcome:
+        """Close on the free object and lift it; fails when it is not in the fingers."""
+        z0 = self.env.part_pose(req.target)[0][2]
+        self.set_gripper(CLOSE, steps=30)
+        if not self.touching(req.target):
+            self.set_gripper(OPEN)
+            return Outcome(ok=False, reason=f"pick: no contact with {req.target!r}")
+        eef, _ = self.env.eef_pose()
+        lift = self.line(eef + UP, tol=0.01, v_max=0.15)
+        rise = self.env.part_pose(req.target)[0][2] - z0
+        if rise < 0.5 * PREGRASP_HEIGHT or not self.touching(req.target):
+            return Outcome(
+                ok=False,
+                reason=f"pick: {req.target!r} slipped (rose {rise:.3f} m)",
+                steps=lift.steps,
+            )
+        self.held = req.target
+        self.in_hand = self.env.part_pose(req.target)[0] - self.env.eef_pose()[0]
+        return Outcome(ok=True, steps=30 + lift.steps)
+
+    def place(self, req: RequireResult, at=None) -> Outcome:
+        """Set the held object down at ``at`` (xy, m) on the target surface."""
+        if at is None:
+            raise SimError(f"place: no 'at' position given for the object on {req.target!r}")
+        top = float(np.asarray(req.target_part.center)[2] + req.target_part.half_extents[2])
+        return self._set_down(req, np.asarray(at[:2], float), top, "place")
+
+    def stack(self, req: RequireResult) -> Outcome:
+        """Set the held object down on top of the target object (where it is now)."""
+        pos = self.env.part_pose(req.target)[0]
+        off = np.asarray(req.target_part.center) - np.asarray(req.target_part.position)
+        top = float(pos[2] + off[2] + req.target_part.half_extents[2])
+        return self._set_down(req, (pos + off)[:2], top, "stack")
+
+    def _set_down(self, req: RequireResult, xy: np.ndarray, top: float, what: str) -> Outcome:
+        held = self.held
+        if held is None or self.in_hand is None:
+            return Outcome(ok=False, reason=f"{what}: the gripper holds nothing")
+        half = float(self._graph().part(held).half_extents[2])
+        goal = np.r_[xy, top + half + SET_DOWN_GAP] - self.in_hand  # end-effector goal
+        above = self.travel(goal + 0.08 * Z, from_above=True)
+        steps = above.steps
+        if not above.ok:
+            return Outcome(ok=False, reason=f"{what}: {above.reason}", steps=steps)
+        down = self.line(goal + 0.03 * Z, tol=0.004, v_max=0.15)
+        steps += down.steps
+        if not down.ok:
+            return Outcome(ok=False, reason=f"{what}: {down.reason}", steps=steps)
+        for _ in range(120):  # lower until the object touches what is under it
+            self._act(goal, self.grasp_rotation, CLOSE, 0.15)
+            steps += 1
+            if self._supported(held) or np.linalg.norm(goal - self.env.eef_pose()[0]) < 0.002:
+                break
+        if not self.touching(held):
+            return Outcome(ok=False, reason=f"{what}: grasp on {held!r} lost", steps=steps)
+        self.set_gripper(OPEN, steps=20)
+        self.held, self.in_hand = None, None
+        eef, _ = self.env.eef_pose()
+        up = self.line(eef + UP, tol=0.01)
+        steps += 20 + up.steps
+        placed = self.env.part_pose(held)[0]
+        miss = float(np.linalg.norm(placed[:2] - xy))
+        if miss > 0.02:
+            return Outcome(
+                ok=False, reason=f"{what}: {held!r} set down {miss:.3f} m off", steps=steps
+            )
+        return Outcome(ok=True, steps=steps)
+
+    def _supported(self, part: str) -> bool:
+        """Whether ``part`` touches anything but the gripper."""
+        sim = self.env.sim
+        m, d = sim.model._model, sim.data._data
+        body = self.env.body_ids[part]
+        for i in range(d.ncon):
+            c = d.contact[i]
+            b1, b2 = m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]
+            if body in (b1, b2):
+                other = c.geom2 if b1 == body else c.geom1
+                if "gripper0" not in m.geom(other).name:
+                    return True
+        return False

@@ -19,8 +19,11 @@ import numpy as np
 from skilltransfer.library.mjcf import load_model, scene_from_model
 from skilltransfer.library.scene import SceneGraph
 from skilltransfer.library.spatial import container_of
-from skilltransfer.library.state import Measurement, Pose, apply_obtain
+from skilltransfer.library.state import Measurement, Pose, apply_obtain, set_joint_position
+from skilltransfer.motion.errors import MotionError
+from skilltransfer.motion.grasps import top_down_grasp
 from skilltransfer.sim.errors import SimError
+from skilltransfer.sim.gripper import FOOTPRINT
 
 TABLE_TOP = np.array([0.0, 0.0, 0.8])
 """robosuite's table-top centre in its world frame, m."""
@@ -28,6 +31,8 @@ TABLE_SIZE = (0.8, 0.8, 0.05)
 PREFIX = "scene/"
 PLACEMENT_MARGIN = 0.015
 """m: clearance kept between a sampled object and its container's walls and other objects."""
+PLACEMENT_TRIES = 100
+"""Placements drawn before giving up on one where every object can be grasped."""
 
 
 def _robosuite_env_class():
@@ -162,11 +167,31 @@ def _define():
             self._seed = seed
 
         def _place_movables(self) -> None:
-            """Sample each movable part's xy and yaw inside its initial container."""
-            graph = self.initial_graph
+            """Sample each movable part's xy and yaw inside its initial container, until every
+            movable has a collision-free top-down grasp once the containers are open."""
             rng = np.random.default_rng(self._seed)  # the same placement for the same seed
-            placed: list[tuple[np.ndarray, float]] = []
+            problem = ""
+            for _ in range(PLACEMENT_TRIES):
+                poses = self._sample_poses(rng)
+                problem = self._ungraspable(poses)
+                if not problem:
+                    break
+            else:
+                raise SimError(
+                    f"{self.scene_path}: no placement in {PLACEMENT_TRIES} tries where every "
+                    f"object can be grasped ({problem})"
+                )
             qpos = self.sim.data.qpos
+            for name, (pos, quat) in poses.items():
+                adr = self.free_qpos[name]
+                qpos[adr : adr + 3] = pos + TABLE_TOP
+                qpos[adr + 3 : adr + 7] = quat
+            self.sim.forward()
+
+        def _sample_poses(self, rng: np.random.Generator) -> dict[str, tuple[np.ndarray, list]]:
+            graph = self.initial_graph
+            placed: list[tuple[np.ndarray, float]] = []
+            poses = {}
             for p in sorted((p for p in graph.parts if p.movable), key=lambda p: p.name):
                 box = container_of(graph, p)
                 radius = float(max(p.half_extents[:2]))
@@ -189,10 +214,27 @@ def _define():
                     pos = np.r_[xy, pos[2] + 0.001]
                 placed.append((pos[:2], radius))
                 yaw = rng.uniform(-math.pi, math.pi)
-                adr = self.free_qpos[p.name]
-                qpos[adr : adr + 3] = pos + TABLE_TOP
-                qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
-            self.sim.forward()
+                poses[p.name] = (pos, [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)])
+            return poses
+
+        def _ungraspable(self, poses: dict[str, tuple[np.ndarray, list]]) -> str:
+            """Why some object could not be grasped from above with every joint open ('' if
+            all can)."""
+            measured = Measurement(
+                part_poses={
+                    n: Pose(position=list(pos), orientation=list(q))
+                    for n, (pos, q) in poses.items()
+                }
+            )
+            graph = apply_obtain(self.initial_graph, [], measured=measured)
+            for joint in graph.joints():
+                set_joint_position(graph, joint, joint.open_position)
+            for name in poses:
+                try:
+                    top_down_grasp(graph, name, FOOTPRINT)
+                except MotionError as exc:
+                    return str(exc)
+            return ""
 
         # ---- state in the scene frame --------------------------------------------------------
         def part_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:

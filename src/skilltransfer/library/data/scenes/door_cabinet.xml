@@ -14,23 +14,23 @@
     <body name="table">
       <geom name="table_top" type="box" size="0.4 0.4 0.025" pos="0 0 -0.025" rgba="0.8 0.8 0.8 1"/>
     </body>
-    <body name="cabinet" pos="0.27 0 0">
+    <body name="cabinet" pos="0.11 0 0">
       <!-- open-top cabinet: the cups are taken out from above once the door is open -->
-      <geom class="wood" name="cabinet_bottom" size="0.16 0.2 0.01" pos="0 0 0.01"/>
-      <geom class="wood" name="cabinet_left" size="0.16 0.01 0.1" pos="0 0.19 0.12"/>
-      <geom class="wood" name="cabinet_right" size="0.16 0.01 0.1" pos="0 -0.19 0.12"/>
-      <geom class="wood" name="cabinet_back" size="0.01 0.18 0.1" pos="0.15 0 0.12"/>
-      <body name="door" pos="-0.168 0.19 0.12">
+      <geom class="wood" name="cabinet_bottom" size="0.12 0.2 0.01" pos="0 0 0.01"/>
+      <geom class="wood" name="cabinet_left" size="0.12 0.01 0.1" pos="0 0.19 0.12"/>
+      <geom class="wood" name="cabinet_right" size="0.12 0.01 0.1" pos="0 -0.19 0.12"/>
+      <geom class="wood" name="cabinet_back" size="0.01 0.18 0.1" pos="0.11 0 0.12"/>
+      <body name="door" pos="-0.128 0.19 0.12">
         <joint name="door_hinge" type="hinge" axis="0 0 1" range="-1.6 0" damping="0.5" frictionloss="0.05"/>
         <geom class="wood" name="door_panel" size="0.006 0.188 0.098" pos="0 -0.19 0" rgba="0.65 0.48 0.3 1"/>
         <body name="door_handle" pos="-0.1 -0.29 0.06">
-          <geom class="metal" name="door_handle_bar" type="capsule" size="0.008" fromto="0 -0.06 0 0 0.06 0"/>
-          <geom class="metal" name="door_handle_post_l" type="box" size="0.047 0.006 0.006" pos="0.047 0.05 0"/>
-          <geom class="metal" name="door_handle_post_r" type="box" size="0.047 0.006 0.006" pos="0.047 -0.05 0"/>
+          <geom class="metal" name="door_handle_bar" type="capsule" size="0.008" fromto="0 -0.07 0 0 0.07 0"/>
+          <geom class="metal" name="door_handle_post_l" type="box" size="0.047 0.006 0.006" pos="0.047 0.06 0"/>
+          <geom class="metal" name="door_handle_post_r" type="box" size="0.047 0.006 0.006" pos="0.047 -0.06 0"/>
         </body>
       </body>
     </body>
-    <body name="cup_1" pos="0.28 -0.1 0.0605">
+    <body name="cup_1" pos="0.12 -0.1 0.0605">
       <freejoint name="cup_1_free"/>
       <geom name="cup_1_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
       <geom class="stripe" name="cup_1_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.15 0.3 0.8 1"/>
@@ -40,7 +40,7 @@
       <geom class="stripe" name="cup_1_stripe4" pos="-0.0153 -0.0264 0" quat="-0.50000 0 0 0.86603" rgba="0.15 0.3 0.8 1"/>
       <geom class="stripe" name="cup_1_stripe5" pos="0.0153 -0.0264 0" quat="-0.86603 0 0 0.50000" rgba="0.15 0.3 0.8 1"/>
     </body>
-    <body name="cup_2" pos="0.28 0.0 0.0605">
+    <body name="cup_2" pos="0.12 0.0 0.0605">
       <freejoint name="cup_2_free"/>
       <geom name="cup_2_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
       <geom class="stripe" name="cup_2_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.8 0.2 0.15 1"/>
@@ -50,7 +50,7 @@
       <geom class="stripe" name="cup_2_stripe4" pos="-0.0153 -0.0264 0" quat="-0.50000 0 0 0.86603" rgba="0.8 0.2 0.15 1"/>
       <geom class="stripe" name="cup_2_stripe5" pos="0.0153 -0.0264 0" quat="-0.86603 0 0 0.50000" rgba="0.8 0.2 0.15 1"/>
     </body>
-    <body name="cup_3" pos="0.28 0.1 0.0605">
+    <body name="cup_3" pos="0.12 0.1 0.0605">
       <freejoint name="cup_3_free"/>
       <geom name="cup_3_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
       <geom class="stripe" name="cup_3_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.2 0.6 0.2 1"/>

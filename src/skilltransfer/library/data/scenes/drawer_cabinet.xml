@@ -14,7 +14,7 @@
     <body name="table">
       <geom name="table_top" type="box" size="0.4 0.4 0.025" pos="0 0 -0.025" rgba="0.8 0.8 0.8 1"/>
     </body>
-    <body name="cabinet" pos="0.27 0 0">
+    <body name="cabinet" pos="0.36 0 0">
       <geom class="wood" name="cabinet_bottom" size="0.16 0.2 0.01" pos="0 0 0.01"/>
       <geom class="wood" name="cabinet_top" size="0.16 0.2 0.01" pos="0 0 0.21"/>
       <geom class="wood" name="cabinet_left" size="0.16 0.01 0.09" pos="0 0.19 0.11"/>
@@ -27,14 +27,14 @@
         <geom class="wood" name="drawer_right" size="0.135 0.005 0.045" pos="0 -0.17 0.05" rgba="0.65 0.48 0.3 1"/>
         <geom class="wood" name="drawer_back" size="0.005 0.165 0.045" pos="0.13 0 0.05" rgba="0.65 0.48 0.3 1"/>
         <geom class="wood" name="drawer_front" size="0.008 0.18 0.085" pos="-0.143 0 0.08" rgba="0.65 0.48 0.3 1"/>
-        <body name="drawer_handle" pos="-0.245 0 0.15">
+        <body name="drawer_handle" pos="-0.27 0 0.15">
           <geom class="metal" name="drawer_handle_bar" type="capsule" size="0.008" fromto="0 -0.07 0 0 0.07 0"/>
-          <geom class="metal" name="drawer_handle_post_l" type="box" size="0.047 0.006 0.006" pos="0.047 0.06 0"/>
-          <geom class="metal" name="drawer_handle_post_r" type="box" size="0.047 0.006 0.006" pos="0.047 -0.06 0"/>
+          <geom class="metal" name="drawer_handle_post_l" type="box" size="0.06 0.006 0.006" pos="0.06 0.06 0"/>
+          <geom class="metal" name="drawer_handle_post_r" type="box" size="0.06 0.006 0.006" pos="0.06 -0.06 0"/>
         </body>
       </body>
     </body>
-    <body name="cup_1" pos="0.21 -0.08 0.0715">
+    <body name="cup_1" pos="0.30 -0.08 0.0715">
       <freejoint name="cup_1_free"/>
       <geom name="cup_1_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
       <geom class="stripe" name="cup_1_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.15 0.3 0.8 1"/>
@@ -44,7 +44,7 @@
       <geom class="stripe" name="cup_1_stripe4" pos="-0.0153 -0.0264 0" quat="-0.50000 0 0 0.86603" rgba="0.15 0.3 0.8 1"/>
       <geom class="stripe" name="cup_1_stripe5" pos="0.0153 -0.0264 0" quat="-0.86603 0 0 0.50000" rgba="0.15 0.3 0.8 1"/>
     </body>
-    <body name="cup_2" pos="0.21 0.08 0.0715">
+    <body name="cup_2" pos="0.30 0.08 0.0715">
       <freejoint name="cup_2_free"/>
       <geom name="cup_2_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
       <geom class="stripe" name="cup_2_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.8 0.2 0.15 1"/>
