@@ -5,9 +5,11 @@ from __future__ import annotations
 import json
 import sys
 import tempfile
+import time
 from pathlib import Path
 from typing import Annotated
 
+import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -581,17 +583,256 @@ def sim_run_reference(
         raise typer.Exit(1)
 
 
+@experiment_app.command("transfer")
+def experiment_transfer(
+    episodes: Annotated[int, typer.Option(help="seeds 0..N-1, the same for every method")] = 50,
+    scene: Annotated[Path | None, typer.Option(help="MJCF of the new scene")] = None,
+    sac_model: Annotated[
+        Path | None, typer.Option(help="a SAC model trained on the drawer (baseline train-sac)")
+    ] = None,
+    out: Annotated[Path, typer.Option(help="output directory")] = Path("results"),
+    as_json: JsonFlag = False,
+) -> None:
+    """Paper Table I: ours (A*), ours with straight-line motion, and SAC direct transfer."""
+    from rich.progress import track
+
+    from skilltransfer.experiments.transfer import (
+        method_summary,
+        transfer_and_run,
+        write_transfer_results,
+    )
+
+    if episodes < 1:
+        raise LibraryError("--episodes: must be at least 1")
+    scene = scene or shipped_scene(TRANSFER_SCENE)
+    methods = []
+    per_episode: dict[str, list] = {}
+    directory = Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
+    with open_library(directory) as lib:
+        for name, straight in (("ours", False), ("ours, straight-line", True)):
+            env, rows = None, []
+            for seed in track(range(episodes), description=name, console=console):
+                result, _, env = transfer_and_run(
+                    lib, scene, DEMO_TASK, seed, straight_line=straight, env=env
+                )
+                rows.append({**result.summary(), "seconds": result.seconds})
+            if env is not None:
+                env.close()
+            per_episode[name] = rows
+            methods.append(
+                method_summary(
+                    name,
+                    [r["success"] for r in rows],
+                    {
+                        "opened_rate": float(
+                            np.mean(
+                                [bool(r["opened"] and r["opened"]["fraction"] >= 0.7) for r in rows]
+                            )
+                        ),
+                        "mean_cups_stacked": float(np.mean([r["cups_stacked"] for r in rows])),
+                    },
+                )
+            )
+    if sac_model is not None:
+        from skilltransfer.experiments.sac_baseline import evaluate
+
+        if not sac_model.is_file():
+            raise LibraryError(f"{sac_model}: no saved SAC model (see baseline train-sac)")
+        ev = evaluate(sac_model, "door", episodes=episodes, seed=0)
+        k = int(ev["successes"])
+        methods.append(
+            method_summary(
+                "SAC direct transfer",
+                [True] * k + [False] * (episodes - k),
+                {
+                    "opened_rate": k / episodes,
+                    "note": "success = door opened; the policy has no stacking skill",
+                },
+            )
+        )
+    results = {
+        "episodes": episodes,
+        "scene": str(scene),
+        "methods": methods,
+        "per_episode": per_episode,
+    }
+    js, png = write_transfer_results(results, out)
+    if as_json:
+        _print_json({"methods": methods, "json": str(js), "figure": str(png)})
+    else:
+        table = Table(title=f"transfer to {Path(scene).stem}, {episodes} seeds")
+        for col in ("method", "success", "95% Wilson"):
+            table.add_column(col)
+        for m in methods:
+            table.add_row(
+                m["method"],
+                f"{m['successes']}/{m['episodes']}",
+                f"[{m['wilson95'][0]:.2f}, {m['wilson95'][1]:.2f}]",
+            )
+        console.print(table)
+        console.print(f"wrote {js} and {png}")
+
+
 # ---- main job ---------------------------------------------------------------------------------
-@app.command("demo")
-def demo(
+DEMO_TASK = "Open the door, take the cups out and stack them."
+
+
+def _live_table(plan, results, title: str) -> Table:
+    table = Table(title=title, title_justify="left")
+    for col in ("#", "action", "actor", "target", "status"):
+        table.add_column(col)
+    done = {r.order: r for r in results}
+    for i, st in enumerate(plan.subtasks):
+        r = done.get(i)
+        status = "..." if r is None else "[green]ok[/]" if r.ok else f"[red]failed[/] {r.reason}"
+        table.add_row(str(i), st.action, st.actor, st.target, status)
+    return table
+
+
+def _run_transfer(
+    scene: Path,
+    task: str,
+    seed: int,
+    reference: str,
+    planner: str,
+    straight_line: bool,
+    db: Path | None,
+    video: Path | None,
+    out: Path | None,
+    live: bool,
+    **planner_options,
+):
+    from rich.live import Live
+
+    from skilltransfer.experiments.transfer import plot_run, transfer_and_run
+
+    directory = db or Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
+    results: list = []
+    state: dict = {}
+    with open_library(directory) as lib, Live(console=console, auto_refresh=False) as view:
+        view_on = live and console.is_terminal is not None
+
+        def on_plan(plan) -> None:
+            state["plan"] = plan
+            if view_on:
+                view.update(
+                    _live_table(plan, results, f"plan for {plan.scene}: {task}"), refresh=True
+                )
+
+        def on_subtask(r) -> None:
+            results.append(r)
+            if view_on:
+                view.update(
+                    _live_table(state["plan"], results, f"executing in simulation (seed {seed})"),
+                    refresh=True,
+                )
+
+        result, recorder, env = transfer_and_run(
+            lib,
+            scene,
+            task,
+            seed,
+            reference=reference,
+            planner=planner,
+            straight_line=straight_line,
+            record=video is not None,
+            on_plan=on_plan if live else None,
+            on_subtask=on_subtask if live else None,
+            **planner_options,
+        )
+        graph = lib.get_scene(result.plan.scene)
+    if env is not None:
+        env.close()
+    written = []
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        report = {
+            **result.summary(),
+            "scene": result.plan.scene,
+            "planner": planner,
+            "straight_line": straight_line,
+            "plan": result.plan.to_json(),
+            "seconds": result.seconds,
+            "stacks": [s.model_dump() for s in result.run.stacks] if result.run else [],
+            "library": str(directory),
+        }
+        (out / "report.json").write_text(json.dumps(report, indent=2))
+        written.append(out / "report.json")
+        if result.run is not None:
+            written.extend(plot_run(result.run, graph, out))
+    if video is not None and recorder is not None:
+        written.append(recorder.write_mp4(video))
+    return result, written
+
+
+@app.command("run")
+def run_command(
+    scene: Annotated[Path, typer.Option(help="MJCF of the new scene")],
+    task: Annotated[str, typer.Option(help="the new task, in words")] = DEMO_TASK,
+    reference: Annotated[str, typer.Option(help="known task in the library")] = REFERENCE_TASK,
+    seed: Annotated[int, typer.Option(help="seed of the object placement")] = 0,
+    planner: Annotated[str, typer.Option(help="offline | llm")] = "offline",
+    model: Annotated[str, typer.Option(help="chat model for --planner llm")] = "gpt-4o",
+    base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible endpoint")] = None,
+    straight_line: Annotated[bool, typer.Option(help="straight lines instead of A*")] = False,
     db: Annotated[
         Path | None, typer.Option("--db", help="library directory (default: temp)")
     ] = None,
+    video: Annotated[Path | None, typer.Option(help="write an mp4 of the episode")] = None,
+    out: Annotated[Path | None, typer.Option(help="write report.json and plots here")] = None,
+    as_json: JsonFlag = False,
 ) -> None:
-    """Build the library from the shipped scenes and reference task, print it, and transfer the
-    reference task to the door scene with the offline planner (validated on the state graph)."""
-    from skilltransfer.task import plan_transfer
+    """Transfer the reference task to a scene, plan the motions and execute them in simulation."""
+    options = {"model": model, "base_url": base_url} if planner == "llm" else {}
+    result, written = _run_transfer(
+        scene,
+        task,
+        seed,
+        reference,
+        planner,
+        straight_line,
+        db,
+        video,
+        out,
+        live=not as_json,
+        **options,
+    )
+    if as_json:
+        _print_json(result.summary())
+    else:
+        _print_outcome(result, written)
+    if not result.success:
+        raise typer.Exit(1)
 
+
+def _print_outcome(result, written) -> None:
+    s = result.summary()
+    if not s["plan_valid"]:
+        console.print("[red]the plan is invalid and was not executed[/]")
+        for order, reason in result.plan.violations:
+            console.print(f"  violation at subtask {order}: {reason}")
+    o = s["opened"]
+    console.print(
+        f"success: {s['success']}; opened: "
+        + (f"{o['joint']} {100 * o['fraction']:.0f}%" if o else "-")
+        + f"; cups stacked: {s['cups_stacked']}/{s['cups']}; {result.seconds:.1f} s"
+    )
+    for p in written:
+        console.print(f"wrote {p}")
+
+
+@app.command("demo")
+def demo(
+    seed: Annotated[int, typer.Option(help="seed of the cup placement")] = 0,
+    db: Annotated[
+        Path | None, typer.Option("--db", help="library directory (default: temp)")
+    ] = None,
+    runs: Annotated[Path, typer.Option(help="where runs/<id>/ goes")] = Path("runs"),
+    video: Annotated[bool, typer.Option(help="also write runs/<id>/episode.mp4")] = False,
+) -> None:
+    """The paper's transfer on embedded defaults: build the library from the drawer scene and
+    task, transfer the plan to the door scene (offline planner), plan every motion with A*,
+    execute it in simulation and write runs/<id>/report.json with plots."""
     directory = db or Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
     with open_library(directory) as lib:
         for scene in (REFERENCE_SCENE, TRANSFER_SCENE):
@@ -600,20 +841,23 @@ def demo(
         if REFERENCE_TASK not in lib.task_names():
             lib.put_task(load_task_file(shipped_task(REFERENCE_TASK)))
         print_library(lib)
-        text = "Open the door, take the cups out and stack them."
-        report = plan_transfer(lib, REFERENCE_TASK, TRANSFER_SCENE, text)
-    table = Table(
-        title=f"transferred plan for {TRANSFER_SCENE} (offline planner): {text}",
-        title_justify="left",
+    run_id = time.strftime("%Y%m%d-%H%M%S") + f"-seed{seed}"
+    out = runs / run_id
+    result, written = _run_transfer(
+        shipped_scene(TRANSFER_SCENE),
+        DEMO_TASK,
+        seed,
+        REFERENCE_TASK,
+        "offline",
+        False,
+        directory,
+        out / "episode.mp4" if video else None,
+        out,
+        live=True,
     )
-    for col in ("#", "action", "actor", "target", "primitives"):
-        table.add_column(col)
-    for i, st in enumerate(report.subtasks):
-        table.add_row(str(i), st.action, st.actor, st.target, ", ".join(st.primitives))
-    console.print(table)
-    console.print(f"plan valid: {report.valid} ({report.planning_ms:.1f} ms)")
+    _print_outcome(result, written)
     console.print(f"library written to [bold]{directory}[/]")
-    if not report.valid:
+    if not result.success:
         raise typer.Exit(1)
 
 

@@ -32,7 +32,9 @@ SPATIAL_RELATIONS = ("in", "on", "beside")
 JOINT_POSITION = "joint_position"
 RELATIONS = frozenset((*FACT_RELATIONS, JOINT_POSITION, *SPATIAL_RELATIONS))
 OPEN_FRACTION = 0.7
-CLOSED_FRACTION = 0.05
+CLOSED_FRACTION = 0.15
+"""A joint less than this fraction of its range open counts as closed (a door left ajar by a
+grasp is still closed)."""
 NUMERIC_TOLERANCE = 0.01
 """m or rad: how close a joint must be to a numeric ``joint_position`` value."""
 NONE = "none"

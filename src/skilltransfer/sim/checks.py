@@ -75,7 +75,11 @@ def stacked(env, upper: str, lower: str) -> Stacked:
     axis = Rotation.from_quat(qu, scalar_first=True).apply([0.0, 0.0, 1.0])
     tilt = float(np.degrees(np.arccos(np.clip(abs(axis[2]), -1.0, 1.0))))
     offset = float(np.linalg.norm(pu[:2] - pl[:2]))
-    supports = touching_parts(env, upper)
+    supports = [  # what it touches, less what rests on top of it
+        t
+        for t in touching_parts(env, upper)
+        if t not in env.body_ids or env.part_pose(t)[0][2] <= pu[2]
+    ]
     ok = bool(
         offset < STACK_XY_TOLERANCE
         and tilt <= UPRIGHT_TOLERANCE_DEG

@@ -1,0 +1,200 @@
+"""End to end: transfer the reference task to a scene and execute the plan in simulation.
+
+Task level (the planner, validated on the state graph; an invalid plan is never executed),
+motion level (A* on the voxel map, or straight lines for the ablation) and the simulated
+success checks. Also the comparison of paper Table I over seeds with Wilson intervals.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+from pydantic import BaseModel
+
+from skilltransfer.library import (
+    REFERENCE_SCENE,
+    REFERENCE_TASK,
+    load_task_file,
+    scene_from_mjcf,
+    shipped_scene,
+    shipped_task,
+)
+from skilltransfer.library.store import LibraryStore
+from skilltransfer.sim.executor import RunReport, SubtaskResult
+from skilltransfer.task import plan_transfer
+from skilltransfer.task.transfer import PlanReport
+
+
+class TransferResult(BaseModel):
+    plan: PlanReport
+    run: RunReport | None
+    planner: str
+    straight_line: bool
+    seconds: float
+
+    @property
+    def success(self) -> bool:
+        return bool(self.plan.valid and self.run is not None and self.run.success)
+
+    def summary(self) -> dict:
+        """The keys ``skilltransfer run --json`` prints."""
+        run = self.run.summary() if self.run else None
+        return {
+            "success": self.success,
+            "seed": run["seed"] if run else None,
+            "plan_valid": self.plan.valid,
+            "subtasks": run["subtasks"] if run else [],
+            "opened": run["opened"] if run else None,
+            "stacked": run["stacked"] if run else False,
+            "cups_stacked": run["cups_stacked"] if run else 0,
+            "cups": run["cups"] if run else 0,
+        }
+
+
+def ensure_reference(store: LibraryStore, reference: str = REFERENCE_TASK) -> None:
+    """Store the shipped reference scene and task when the library lacks them."""
+    if reference in store.task_names():
+        return
+    if reference != REFERENCE_TASK:
+        store.get_task(reference)  # raises a clear not-found error
+    if REFERENCE_SCENE not in store.scene_names():
+        store.put_scene(scene_from_mjcf(shipped_scene(REFERENCE_SCENE)))
+    store.put_task(load_task_file(shipped_task(REFERENCE_TASK)))
+
+
+def transfer_and_run(
+    store: LibraryStore,
+    scene_file: str | Path,
+    task_text: str,
+    seed: int,
+    reference: str = REFERENCE_TASK,
+    planner: str = "offline",
+    straight_line: bool = False,
+    record: bool = False,
+    on_plan: Callable[[PlanReport], None] | None = None,
+    on_subtask: Callable[[SubtaskResult], None] | None = None,
+    env=None,
+    **planner_options,
+):
+    """Plan the transfer to the scene in ``scene_file`` and, when the plan is valid, execute it
+    with ``seed``. Returns (result, frame recorder or None, env or None)."""
+    from skilltransfer.sim.episode import run_episode
+
+    t0 = time.perf_counter()
+    ensure_reference(store, reference)
+    graph = scene_from_mjcf(scene_file)
+    if graph.name in store.scene_names():
+        store.update_scene(graph)
+    else:
+        store.put_scene(graph)
+    plan = plan_transfer(
+        store, reference, graph.name, task_text, planner=planner, **planner_options
+    )
+    if on_plan:
+        on_plan(plan)
+    run, recorder = None, None
+    if plan.valid:
+        run, recorder, env = run_episode(
+            store,
+            scene_file,
+            plan.subtasks,
+            seed,
+            straight_line=straight_line,
+            record=record,
+            on_subtask=on_subtask,
+            env=env,
+        )
+    result = TransferResult(
+        plan=plan,
+        run=run,
+        planner=planner,
+        straight_line=straight_line,
+        seconds=time.perf_counter() - t0,
+    )
+    return result, recorder, env
+
+
+def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+    """The Wilson score interval of a success rate (scipy)."""
+    if n == 0:
+        return (0.0, 1.0)
+    from scipy.stats import binomtest
+
+    ci = binomtest(successes, n).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def method_summary(name: str, successes: list[bool], extra: dict | None = None) -> dict:
+    k, n = int(sum(successes)), len(successes)
+    lo, hi = wilson_interval(k, n)
+    return {
+        "method": name,
+        "successes": k,
+        "episodes": n,
+        "rate": k / n if n else 0.0,
+        "wilson95": [lo, hi],
+        **(extra or {}),
+    }
+
+
+def write_transfer_results(results: dict, out_dir: Path) -> tuple[Path, Path]:
+    """JSON and a bar chart with the Wilson intervals."""
+    from skilltransfer.experiments.figures import pyplot, save
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    js = out_dir / "transfer.json"
+    js.write_text(json.dumps(results, indent=2))
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    methods = results["methods"]
+    rates = np.array([m["rate"] for m in methods])
+    lo = np.array([m["wilson95"][0] for m in methods])
+    hi = np.array([m["wilson95"][1] for m in methods])
+    x = np.arange(len(methods))
+    ax.bar(x, rates, color=["tab:blue", "tab:orange", "tab:gray", "tab:red"][: len(methods)])
+    ax.errorbar(x, rates, yerr=[rates - lo, hi - rates], fmt="none", ecolor="k", capsize=4)
+    ax.set_xticks(x, [f"{m['method']}\n{m['successes']}/{m['episodes']}" for m in methods])
+    ax.set_ylim(0, 1.05)
+    ax.set_ylabel("success rate (95% Wilson)")
+    ax.set_title(f"drawer -> door transfer, {results['episodes']} seeds")
+    png = save(fig, out_dir / "transfer.png")
+    return js, png
+
+
+def plot_run(report: RunReport, graph, out_dir: Path) -> list[Path]:
+    """The end-effector path in 3-D with the scene's geoms, and the joint opening over time."""
+    from skilltransfer.experiments.figures import pyplot, save
+
+    plt = pyplot()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fig = plt.figure(figsize=(6, 5))
+    ax = fig.add_subplot(projection="3d")
+    for part in graph.parts:
+        if part.category == "table":
+            continue
+        for g in part.geoms:
+            lo, hi = g.lower, g.upper
+            ax.bar3d(*lo, *(hi - lo), alpha=0.15, color="tab:brown" if not part.movable else "c")
+    path = np.asarray(report.trace)
+    if len(path):
+        ax.plot(path[:, 0], path[:, 1], path[:, 2], "b-", lw=1, label="end effector")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    ax.legend(loc="upper left")
+    ax.set_title(f"{report.scene}, seed {report.seed}")
+    paths = [save(fig, out_dir / "path3d.png")]
+    fig, ax = plt.subplots(figsize=(6, 3))
+    jt = np.asarray(report.joint_trace)
+    if len(jt):
+        ax.plot(jt[:, 0], jt[:, 1])
+    name = report.opened.joint if report.opened else "joint"
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"{name} position (m or rad)")
+    ax.set_title("joint opening over time")
+    paths.append(save(fig, out_dir / "joint.png"))
+    return paths
