@@ -120,6 +120,9 @@ def _define():
             for body in list(scene.worldbody.bodies):
                 if body.name in self._support:
                     scene.delete(body)
+            for geom in scene.geoms:  # robosuite's cameras show group 1 (visual) geoms only
+                if geom.group == 0:
+                    geom.group = 1
             frame = base.worldbody.add_frame(pos=TABLE_TOP)
             for body in list(scene.worldbody.bodies):
                 frame.attach_body(body, PREFIX, "")

@@ -1,0 +1,80 @@
+"""End to end: the door transfer executes in simulation; an invalid plan is never executed."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from skilltransfer.experiments import transfer
+from skilltransfer.library import open_library, shipped_scene
+from skilltransfer.task.transfer import PlanReport
+
+CLI = [sys.executable, "-m", "skilltransfer.cli"]
+
+
+def test_door_transfer_episode_succeeds_for_a_fixed_seed(tmp_path: Path) -> None:
+    out = subprocess.run(
+        [
+            *CLI,
+            "run",
+            "--scene",
+            str(shipped_scene("door_cabinet")),
+            "--seed",
+            "0",
+            "--json",
+            "--out",
+            str(tmp_path / "run"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=400,
+    )
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
+    result = json.loads(out.stdout[out.stdout.index("{") :])
+    assert result["success"] and result["plan_valid"] and result["stacked"]
+    assert result["cups"] == 3 and result["cups_stacked"] == 3
+    assert result["opened"]["joint"] == "door_hinge" and result["opened"]["fraction"] >= 0.7
+    assert [s["action"] for s in result["subtasks"]][:4] == ["approach", "grasp", "pull", "release"]
+    assert all(s["ok"] for s in result["subtasks"])
+    for name in ("report.json", "path3d.png", "joint.png"):
+        assert (tmp_path / "run" / name).stat().st_size > 0
+
+
+def test_a_plan_the_validator_rejects_is_never_executed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    def invalid(lib, reference, scene, text, planner="offline", **kw):
+        return PlanReport(
+            planner=planner,
+            task=text,
+            scene=scene,
+            target=None,
+            subtasks=[],
+            valid=False,
+            violations=[(0, "the plan is empty")],
+            llm_calls=0,
+            planning_ms=0.0,
+        )
+
+    def must_not_run(*args, **kwargs):
+        raise AssertionError("an invalid plan was executed")
+
+    monkeypatch.setattr(transfer, "plan_transfer", invalid)
+    monkeypatch.setattr("skilltransfer.sim.episode.run_episode", must_not_run)
+    with open_library(tmp_path / "lib") as lib:
+        result, recorder, env = transfer.transfer_and_run(
+            lib, shipped_scene("door_cabinet"), "open the door", seed=0
+        )
+    assert not result.success and result.run is None and env is None and recorder is None
+    assert result.summary()["plan_valid"] is False and result.summary()["subtasks"] == []
+
+
+def test_wilson_intervals() -> None:
+    lo, hi = transfer.wilson_interval(0, 10)
+    assert lo == pytest.approx(0.0, abs=1e-9) and hi == pytest.approx(0.2775, abs=1e-3)
+    lo, hi = transfer.wilson_interval(8, 10)
+    assert lo == pytest.approx(0.4902, abs=1e-3) and hi == pytest.approx(0.9433, abs=1e-3)
