@@ -73,9 +73,12 @@ def test_show_and_path(db: Path) -> None:
     assert "scenes:" in run("library", "path").stdout
 
 
-def test_demo_builds_and_prints_the_library(tmp_path: Path) -> None:
-    out = run("demo", "--db", str(tmp_path / "demo"))
+def test_demo_builds_the_library_and_runs_the_door_transfer(tmp_path: Path) -> None:
+    out = run("demo", "--db", str(tmp_path / "demo"), "--runs", str(tmp_path / "runs"))
     assert "drawer_stack_cups" in out.stdout and "door_cabinet" in out.stdout
+    (run_dir,) = (tmp_path / "runs").iterdir()
+    report = json.loads((run_dir / "report.json").read_text())
+    assert report["success"] and report["plan_valid"] and report["cups_stacked"] == 3
 
 
 def test_obtain_command_updates_the_stored_scene(db: Path, tmp_path: Path) -> None:
@@ -166,9 +169,12 @@ def test_bad_inputs_exit_2_with_one_line(db: Path, tmp_path: Path) -> None:
     assert after == before
 
 
-def test_plan_command_offline_json(tmp_path: Path, door_xml: Path) -> None:
+def test_plan_command_offline_json(
+    tmp_path: Path, door_xml: Path, drawer_xml: Path, task_file: Path
+) -> None:
     lib = tmp_path / "lib"
-    run("demo", "--db", str(lib))
+    run("library", "import-scene", str(drawer_xml), "--db", str(lib))
+    run("library", "add-task", str(task_file), "--db", str(lib))
     args = [
         "plan",
         "--db",
