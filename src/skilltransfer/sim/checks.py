@@ -12,6 +12,8 @@ import numpy as np
 from pydantic import BaseModel
 from scipy.spatial.transform import Rotation
 
+from skilltransfer.sim.contacts import body_of, contact_pairs
+
 OPENED_FRACTION = 0.7
 STACK_XY_TOLERANCE = 0.015
 UPRIGHT_TOLERANCE_DEG = 10.0
@@ -51,19 +53,15 @@ def opened(env, joint: str) -> Opened:
 
 def touching_parts(env, part: str) -> list[str]:
     """Names of what ``part`` touches: scene parts, ``table`` or ``robot``."""
-    m, d = env.sim.model._model, env.sim.data._data
     names = {b: n for n, b in env.body_ids.items()}
     body = env.body_ids[part]
     found = set()
-    for i in range(d.ncon):
-        c = d.contact[i]
-        b1, b2 = int(m.geom_bodyid[c.geom1]), int(m.geom_bodyid[c.geom2])
-        if body not in (b1, b2):
+    for mine, other in contact_pairs(env):
+        if body_of(env, mine) != body:
             continue
-        other, geom = (b2, c.geom2) if b1 == body else (b1, c.geom1)
-        if other in names:
-            found.add(names[other])
-        elif "table" in (m.geom(geom).name or ""):
+        if body_of(env, other) in names:
+            found.add(names[body_of(env, other)])
+        elif "table" in (env.sim.model._model.geom(other).name or ""):
             found.add("table")
         else:
             found.add("robot")

@@ -22,6 +22,7 @@ from skilltransfer.motion.goals import grasp_point
 from skilltransfer.motion.grasps import top_down_grasp
 from skilltransfer.motion.trajectory import Trajectory, make_trajectory
 from skilltransfer.motion.voxels import build_voxel_map
+from skilltransfer.sim.contacts import body_of, contact_pairs, is_gripper_geom
 from skilltransfer.sim.errors import SimError
 from skilltransfer.sim.gripper import FOOTPRINT, HAND_HEIGHT, HAND_RADIUS
 
@@ -207,35 +208,26 @@ class Primitives:
 
     def gripper_contacts(self) -> list[str]:
         """Scene parts the gripper (or the object it holds) touches, other than the held one."""
-        sim = self.env.sim
-        m, d = sim.model._model, sim.data._data
         names = {b: n for n, b in self.env.body_ids.items()}
         held = self.env.body_ids.get(self.held) if self.held else None
         found = set()
-        for i in range(d.ncon):
-            c = d.contact[i]
-            for mine, other in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
-                body = m.geom_bodyid[other]
-                if (
-                    body in names
-                    and body != held
-                    and ("gripper0" in m.geom(mine).name or m.geom_bodyid[mine] == held)
-                ):
-                    found.add(names[body])
+        for mine, other in contact_pairs(self.env):
+            body = body_of(self.env, other)
+            if (
+                body in names
+                and body != held
+                and (is_gripper_geom(self.env, mine) or body_of(self.env, mine) == held)
+            ):
+                found.add(names[body])
         return sorted(found)
 
     def touching(self, part: str) -> bool:
         """Whether a finger pad of the gripper touches ``part``'s geoms (simulator contacts)."""
-        sim = self.env.sim
-        m, d = sim.model._model, sim.data._data
         body = self.env.body_ids[part]
-        for i in range(d.ncon):
-            c = d.contact[i]
-            b1, b2 = m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]
-            for mine, other in ((c.geom1, b2), (c.geom2, b1)):
-                if other == body and "gripper0" in m.geom(mine).name:
-                    return True
-        return False
+        return any(
+            body_of(self.env, other) == body and is_gripper_geom(self.env, mine)
+            for mine, other in contact_pairs(self.env)
+        )
 
     def top_down(self, req: RequireResult) -> Rotation:
         """Gripper pointing down, fingers closing across the longest extent of the target's bar."""
@@ -450,14 +442,8 @@ class Primitives:
 
     def _supported(self, part: str) -> bool:
         """Whether ``part`` touches anything but the gripper."""
-        sim = self.env.sim
-        m, d = sim.model._model, sim.data._data
         body = self.env.body_ids[part]
-        for i in range(d.ncon):
-            c = d.contact[i]
-            b1, b2 = m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]
-            if body in (b1, b2):
-                other = c.geom2 if b1 == body else c.geom1
-                if "gripper0" not in m.geom(other).name:
-                    return True
-        return False
+        return any(
+            body_of(self.env, mine) == body and not is_gripper_geom(self.env, other)
+            for mine, other in contact_pairs(self.env)
+        )
