@@ -6,6 +6,7 @@ import json
 import sys
 import tempfile
 import time
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
@@ -525,14 +526,15 @@ def _subtask_printer(as_json: bool):
     return show
 
 
-def _write_media(recorder, video: Path | None, frames: Path | None) -> None:
+def _write_media(recorder, video: Path | None, frames: Path | None) -> list[Path]:
+    """Write the recorded episode; returns what was written."""
     if recorder is None:
-        return
-    if video is not None:
-        recorder.write_mp4(video)
-        console.print(f"wrote {video}", style="dim") if not sys.stdout.isatty() else None
+        return []
+    written = [recorder.write_mp4(video)] if video is not None else []
     if frames is not None:
         recorder.write_frames(frames)
+        written.append(frames)
+    return written
 
 
 @sim_app.command("run-reference")
@@ -569,10 +571,12 @@ def sim_run_reference(
             on_subtask=_subtask_printer(as_json),
         )
         env.close()
-    _write_media(recorder, video, frames)
+    written = _write_media(recorder, video, frames)
     if as_json:
         _print_json(report.summary())
     else:
+        for p in written:
+            console.print(f"wrote {p}")
         o = report.opened
         console.print(
             f"success: {report.success}; opened: "
@@ -709,23 +713,19 @@ def _run_transfer(
     directory = db or Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
     results: list = []
     state: dict = {}
-    with open_library(directory) as lib, Live(console=console, auto_refresh=False) as view:
-        view_on = live and console.is_terminal is not None
+    live_view = Live(console=console, auto_refresh=False) if live else nullcontext()
+    with open_library(directory) as lib, live_view as view:
 
-        def on_plan(plan) -> None:
+        def on_plan(plan) -> None:  # only called with the live view
             state["plan"] = plan
-            if view_on:
-                view.update(
-                    _live_table(plan, results, f"plan for {plan.scene}: {task}"), refresh=True
-                )
+            view.update(_live_table(plan, results, f"plan for {plan.scene}: {task}"), refresh=True)
 
         def on_subtask(r) -> None:
             results.append(r)
-            if view_on:
-                view.update(
-                    _live_table(state["plan"], results, f"executing in simulation (seed {seed})"),
-                    refresh=True,
-                )
+            view.update(
+                _live_table(state["plan"], results, f"executing in simulation (seed {seed})"),
+                refresh=True,
+            )
 
         result, recorder, env = transfer_and_run(
             lib,

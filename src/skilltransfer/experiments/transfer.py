@@ -82,15 +82,11 @@ def transfer_and_run(
 ):
     """Plan the transfer to the scene in ``scene_file`` and, when the plan is valid, execute it
     with ``seed``. Returns (result, frame recorder or None, env or None)."""
-    from skilltransfer.sim.episode import run_episode
+    from skilltransfer.sim import episode
 
     t0 = time.perf_counter()
     ensure_reference(store, reference)
-    graph = scene_from_mjcf(scene_file)
-    if graph.name in store.scene_names():
-        store.update_scene(graph)
-    else:
-        store.put_scene(graph)
+    graph = episode.reset_scene(store, scene_file)
     plan = plan_transfer(
         store, reference, graph.name, task_text, planner=planner, **planner_options
     )
@@ -98,7 +94,7 @@ def transfer_and_run(
         on_plan(plan)
     run, recorder = None, None
     if plan.valid:
-        run, recorder, env = run_episode(
+        run, recorder, env = episode.run_episode(
             store,
             scene_file,
             plan.subtasks,
@@ -107,6 +103,7 @@ def transfer_and_run(
             record=record,
             on_subtask=on_subtask,
             env=env,
+            fresh_library=True,
         )
     result = TransferResult(
         plan=plan,

@@ -6,11 +6,23 @@ from collections.abc import Callable
 from pathlib import Path
 
 from skilltransfer.library.mjcf import scene_from_mjcf
+from skilltransfer.library.scene import SceneGraph
 from skilltransfer.library.store import LibraryStore
 from skilltransfer.library.task import Subtask
 from skilltransfer.sim.executor import RunReport, SubtaskResult, execute
 from skilltransfer.sim.scene_env import make_scene_env
 from skilltransfer.sim.video import FrameRecorder, headless_gl
+
+
+def reset_scene(store: LibraryStore, scene_file: str | Path) -> SceneGraph:
+    """Store the scene of ``scene_file`` with its initial state (a scene of that name already
+    stored gets its state reset; its tasks stay)."""
+    graph = scene_from_mjcf(scene_file)
+    if graph.name in store.scene_names():
+        store.update_scene(graph)  # a fresh state: nothing of an earlier episode carries over
+    else:
+        store.put_scene(graph)
+    return graph
 
 
 def run_episode(
@@ -23,14 +35,12 @@ def run_episode(
     on_subtask: Callable[[SubtaskResult], None] | None = None,
     before=None,
     env=None,
+    fresh_library: bool = False,
 ) -> tuple[RunReport, FrameRecorder | None, object]:
-    """Reset the scene's state in ``store`` from its MJCF, build (or reuse) the simulated env,
-    reset it with ``seed`` and execute. Returns the report, the frames and the primitives' env."""
-    graph = scene_from_mjcf(scene_file)
-    if graph.name in store.scene_names():
-        store.update_scene(graph)  # a fresh state: nothing of an earlier episode carries over
-    else:
-        store.put_scene(graph)
+    """Reset the scene's state in ``store`` from its MJCF (unless ``fresh_library`` says it
+    was just done), build (or reuse) the simulated env, reset it with ``seed`` and execute.
+    Returns the report, the frames and the env."""
+    graph = scene_from_mjcf(scene_file) if fresh_library else reset_scene(store, scene_file)
     if record:
         headless_gl()
     if env is None:

@@ -117,10 +117,8 @@ def execute(
                     measured=env.measure(),
                     at=list(at) if isinstance(at, list | tuple) else None,
                 )
-                if full.action == "pull":
-                    req = store.require(scene, "pull", full.actor, full.target)
-                    if req.joint is not None:
-                        pulled.append(req.joint.joint)
+                if full.action == "pull" and (joint := graph.joint_for(full.target)):
+                    pulled.append(joint.joint)
         result = SubtaskResult(
             order=k,
             action=full.action,

@@ -15,7 +15,6 @@ from pydantic import BaseModel
 from scipy.spatial.transform import Rotation
 
 from skilltransfer.library.require import RequireResult
-from skilltransfer.library.scene import SceneGraph
 from skilltransfer.motion.astar import plan_path
 from skilltransfer.motion.errors import MotionError
 from skilltransfer.motion.goals import grasp_point
@@ -132,55 +131,50 @@ class Primitives:
         the safety margin of a part is left straight upwards first; with ``from_above``, a goal
         inside it is reached from the first free point straight above it."""
         goal = np.asarray(goal, float)
-        eef, _ = self.env.eef_pose()
-        vmap, radius = None, HAND_RADIUS
         if self.straight_line:
             return self.line(goal, tol=tol)
-        else:
-            graph = self._graph()
-            offset, height, skip = np.zeros(3), HAND_HEIGHT, tuple(exclude)
-            if self.held is not None and self.in_hand is not None:  # plan for the held object
-                held = graph.part(self.held)
-                offset = self.in_hand - [0.0, 0.0, held.half_extents[2]]  # its bottom
-                height -= offset[2]
-                radius = max(radius, float(max(held.half_extents[:2])) + 0.01)
-                skip = (*skip, self.held)
-            vmap = build_voxel_map(graph, gripper_radius=radius, exclude=skip, tool_height=height)
-            start, end = eef + offset, goal + offset
-            if vmap.inside(start) and vmap.blocking_part(start) is not None:  # rise out first
-                free = free_above(vmap, start)
-                if free is None:
-                    return Outcome(
-                        ok=False, reason=f"no path: boxed in by {vmap.blocking_part(start)!r}"
-                    )
-                self.line(free - offset + [0.0, 0.0, 0.02], tol=0.01)
-                start = self.env.eef_pose()[0] + offset
-            final = None
-            if vmap.inside(end) and vmap.blocking_part(end) is not None and from_above:
-                final, end = goal, free_above(vmap, end)
-                if end is None:
-                    return Outcome(
-                        ok=False,
-                        reason=f"no path: {np.round(goal, 3).tolist()} has no free space above it",
-                    )
-                goal = end - offset
-            try:
-                path = plan_path(vmap, start, end, delta=SAFETY_DISTANCE)
-            except MotionError as exc:
-                return Outcome(ok=False, reason=f"no path: {exc}")
-            points = path.waypoints - offset
-            vmap.origin = vmap.origin - offset  # the same map, in end-effector coordinates
-            if final is not None:
-                traj = make_trajectory(points, vmap, required=radius, v_max=V_MAX, a_max=A_MAX)
-                self.trajectories.append(traj)
-                above = self._follow(traj, goal, 0.01)
-                if not above.ok:
-                    return above
-                down = self.line(final, tol=tol, v_max=0.15)
-                return down.model_copy(update={"steps": above.steps + down.steps})
-        traj = make_trajectory(points, vmap, required=radius, v_max=V_MAX, a_max=A_MAX)
+        eef, _ = self.env.eef_pose()
+        graph = self.graph()
+        offset, height, radius, skip = np.zeros(3), HAND_HEIGHT, HAND_RADIUS, tuple(exclude)
+        if self.held is not None and self.in_hand is not None:  # plan for the held object
+            held = graph.part(self.held)
+            offset = self.in_hand - [0.0, 0.0, held.half_extents[2]]  # its bottom
+            height -= offset[2]
+            radius = max(radius, float(max(held.half_extents[:2])) + 0.01)
+            skip = (*skip, self.held)
+        vmap = build_voxel_map(graph, gripper_radius=radius, exclude=skip, tool_height=height)
+        start, end = eef + offset, goal + offset
+        if vmap.inside(start) and vmap.blocking_part(start) is not None:  # rise out first
+            free = free_above(vmap, start)
+            if free is None:
+                return Outcome(
+                    ok=False, reason=f"no path: boxed in by {vmap.blocking_part(start)!r}"
+                )
+            self.line(free - offset + [0.0, 0.0, 0.02], tol=0.01)
+            start = self.env.eef_pose()[0] + offset
+        final = None  # the goal, when it is reached from straight above
+        if from_above and vmap.inside(end) and vmap.blocking_part(end) is not None:
+            final, end = goal, free_above(vmap, end)
+            if end is None:
+                return Outcome(
+                    ok=False,
+                    reason=f"no path: {np.round(goal, 3).tolist()} has no free space above it",
+                )
+            goal = end - offset
+        try:
+            path = plan_path(vmap, start, end, delta=SAFETY_DISTANCE)
+        except MotionError as exc:
+            return Outcome(ok=False, reason=f"no path: {exc}")
+        vmap.origin = vmap.origin - offset  # the same map, in end-effector coordinates
+        traj = make_trajectory(
+            path.waypoints - offset, vmap, required=radius, v_max=V_MAX, a_max=A_MAX
+        )
         self.trajectories.append(traj)
-        return self._follow(traj, goal, tol)
+        moved = self._follow(traj, goal, tol if final is None else 0.01)
+        if final is None or not moved.ok:
+            return moved
+        down = self.line(final, tol=tol, v_max=0.15)
+        return down.model_copy(update={"steps": moved.steps + down.steps})
 
     def line(self, goal, tol: float = 0.006, v_max: float = V_MAX) -> Outcome:
         """Move to ``goal`` on a timed straight line (short moves: descents, lifts, retreats)."""
@@ -353,7 +347,7 @@ class Primitives:
     def _approach_object(self, req: RequireResult) -> Outcome:
         try:
             grasp = top_down_grasp(
-                self._graph(), req.target, FOOTPRINT, preferred=self.closing_at_start
+                self.graph(), req.target, FOOTPRINT, preferred=self.closing_at_start
             )
         except MotionError as exc:
             return Outcome(ok=False, reason=f"approach {req.target}: {exc}")
@@ -368,9 +362,6 @@ class Primitives:
         if not down.ok:
             return Outcome(ok=False, reason=f"approach {req.target}: {down.reason}")
         return Outcome(ok=True, steps=above.steps + down.steps)
-
-    def _graph(self) -> SceneGraph:
-        return self.graph()
 
     def pick(self, req: RequireResult) -> Outcome:
         """Close on the free object and lift it; fails when it is not in the fingers."""
@@ -410,7 +401,7 @@ class Primitives:
         held = self.held
         if held is None or self.in_hand is None:
             return Outcome(ok=False, reason=f"{what}: the gripper holds nothing")
-        half = float(self._graph().part(held).half_extents[2])
+        half = float(self.graph().part(held).half_extents[2])
         goal = np.r_[xy, top + half + SET_DOWN_GAP] - self.in_hand  # end-effector goal
         above = self.travel(goal + 0.08 * Z, from_above=True)
         steps = above.steps
