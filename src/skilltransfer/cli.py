@@ -51,6 +51,7 @@ console = Console()
 
 DbOption = Annotated[Path, typer.Option("--db", help="library directory (created if missing)")]
 JsonFlag = Annotated[bool, typer.Option("--json", help="print JSON")]
+DEMO_TASK = "Open the door, take the cups out and stack them."
 
 
 def _print_json(obj: object) -> None:
@@ -591,6 +592,7 @@ def sim_run_reference(
 def experiment_transfer(
     episodes: Annotated[int, typer.Option(help="seeds 0..N-1, the same for every method")] = 50,
     scene: Annotated[Path | None, typer.Option(help="MJCF of the new scene")] = None,
+    task: Annotated[str, typer.Option(help="the new task, in words")] = DEMO_TASK,
     sac_model: Annotated[
         Path | None, typer.Option(help="a SAC model trained on the drawer (baseline train-sac)")
     ] = None,
@@ -617,7 +619,7 @@ def experiment_transfer(
             env, rows = None, []
             for seed in track(range(episodes), description=name, console=console):
                 result, _, env = transfer_and_run(
-                    lib, scene, DEMO_TASK, seed, straight_line=straight, env=env
+                    lib, scene, task, seed, straight_line=straight, env=env
                 )
                 rows.append({**result.summary(), "seconds": result.seconds})
             if env is not None:
@@ -678,7 +680,6 @@ def experiment_transfer(
 
 
 # ---- main job ---------------------------------------------------------------------------------
-DEMO_TASK = "Open the door, take the cups out and stack them."
 
 
 def _live_table(plan, results, title: str) -> Table:

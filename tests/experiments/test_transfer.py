@@ -34,7 +34,7 @@ def test_door_transfer_episode_succeeds_for_a_fixed_seed(tmp_path: Path) -> None
         timeout=400,
     )
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
-    result = json.loads(out.stdout[out.stdout.index("{") :])
+    result = json.loads(out.stdout)
     assert result["success"] and result["plan_valid"] and result["stacked"]
     assert result["cups"] == 3 and result["cups_stacked"] == 3
     assert result["opened"]["joint"] == "door_hinge" and result["opened"]["fraction"] >= 0.7
