@@ -39,6 +39,8 @@ SAFETY_DISTANCE = 0.07
 """m: delta of the collision loss for the hand's paths."""
 V_MAX, A_MAX = 0.3, 0.6
 """Velocity (m/s) and acceleration (m/s^2) limits of the timed trajectories."""
+OPEN_STEPS = 15
+"""Control steps given to the fingers to open at a pre-grasp point."""
 SET_DOWN_GAP = 0.004
 """m left between a carried object and the surface it is set on before the fingers open."""
 
@@ -272,10 +274,11 @@ class Primitives:
             return self._approach_object(req)
         point = grasp_point(req)
         self.grasp_rotation = self.top_down(req)
-        self.grip = OPEN
+        self.grip = CLOSE  # the hand capsule of the path covers closed fingers only
         above = self.travel(point + UP, exclude=(req.target,))
         if not above.ok:
             return above.model_copy(update={"reason": f"approach {req.target}: {above.reason}"})
+        self.set_gripper(OPEN, steps=OPEN_STEPS)
         down = self.line(point, v_max=0.15)
         return (
             down
@@ -352,12 +355,13 @@ class Primitives:
         except MotionError as exc:
             return Outcome(ok=False, reason=f"approach {req.target}: {exc}")
         self.grasp_rotation = self.closing_rotation(grasp.closing)
-        self.grip = OPEN
+        self.grip = CLOSE  # the hand capsule of the path covers closed fingers only
         center = self.env.part_pose(req.target)[0]  # where the object is now
         center = center + (np.asarray(req.target_part.center) - req.target_part.position)
         above = self.travel(center + UP, exclude=(req.target,), from_above=True)
         if not above.ok:
             return Outcome(ok=False, reason=f"approach {req.target}: {above.reason}")
+        self.set_gripper(OPEN, steps=OPEN_STEPS)  # the grasp footprint was checked open here
         down = self.line(center, v_max=0.15)
         if not down.ok:
             return Outcome(ok=False, reason=f"approach {req.target}: {down.reason}")
