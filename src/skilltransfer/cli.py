@@ -599,7 +599,8 @@ def experiment_transfer(
     out: Annotated[Path, typer.Option(help="output directory")] = Path("results"),
     as_json: JsonFlag = False,
 ) -> None:
-    """Paper Table I: ours (A*), ours with straight-line motion, and SAC direct transfer."""
+    """Paper Table I: ours (A* and tactile correction), without the tactile correction, with
+    straight-line motion, and SAC direct transfer."""
     from rich.progress import track
 
     from skilltransfer.experiments.transfer import (
@@ -615,11 +616,16 @@ def experiment_transfer(
     per_episode: dict[str, list] = {}
     directory = Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
     with open_library(directory) as lib:
-        for name, straight in (("ours", False), ("ours, straight-line", True)):
+        variants = (
+            ("ours", False, True),
+            ("ours, no tactile", False, False),
+            ("ours, straight-line", True, True),
+        )
+        for name, straight, tactile in variants:
             env, rows = None, []
             for seed in track(range(episodes), description=name, console=console):
                 result, _, env = transfer_and_run(
-                    lib, scene, task, seed, straight_line=straight, env=env
+                    lib, scene, task, seed, straight_line=straight, tactile=tactile, env=env
                 )
                 rows.append({**result.summary(), "seconds": result.seconds})
             if env is not None:
@@ -701,6 +707,7 @@ def _run_transfer(
     reference: str,
     planner: str,
     straight_line: bool,
+    tactile: bool,
     db: Path | None,
     video: Path | None,
     out: Path | None,
@@ -736,6 +743,7 @@ def _run_transfer(
             reference=reference,
             planner=planner,
             straight_line=straight_line,
+            tactile=tactile,
             record=video is not None,
             on_plan=on_plan if live else None,
             on_subtask=on_subtask if live else None,
@@ -752,6 +760,7 @@ def _run_transfer(
             "scene": result.plan.scene,
             "planner": planner,
             "straight_line": straight_line,
+            "tactile": result.run.tactile if result.run else [],
             "plan": result.plan.to_json(),
             "seconds": result.seconds,
             "stacks": [s.model_dump() for s in result.run.stacks] if result.run else [],
@@ -776,6 +785,9 @@ def run_command(
     model: Annotated[str, typer.Option(help="chat model for --planner llm")] = "gpt-4o",
     base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible endpoint")] = None,
     straight_line: Annotated[bool, typer.Option(help="straight lines instead of A*")] = False,
+    no_tactile: Annotated[
+        bool, typer.Option("--no-tactile", help="skip the tactile correction before stacking")
+    ] = False,
     db: Annotated[
         Path | None, typer.Option("--db", help="library directory (default: temp)")
     ] = None,
@@ -792,6 +804,7 @@ def run_command(
         reference,
         planner,
         straight_line,
+        not no_tactile,
         db,
         video,
         out,
@@ -851,6 +864,7 @@ def demo(
         REFERENCE_TASK,
         "offline",
         False,
+        True,
         directory,
         out / "episode.mp4" if video else None,
         out,

@@ -34,6 +34,7 @@ class TransferResult(BaseModel):
     run: RunReport | None
     planner: str
     straight_line: bool
+    tactile: bool
     seconds: float
 
     @property
@@ -74,6 +75,7 @@ def transfer_and_run(
     reference: str = REFERENCE_TASK,
     planner: str = "offline",
     straight_line: bool = False,
+    tactile: bool = True,
     record: bool = False,
     on_plan: Callable[[PlanReport], None] | None = None,
     on_subtask: Callable[[SubtaskResult], None] | None = None,
@@ -104,12 +106,14 @@ def transfer_and_run(
             on_subtask=on_subtask,
             env=env,
             fresh_library=True,
+            tactile=tactile,
         )
     result = TransferResult(
         plan=plan,
         run=run,
         planner=planner,
         straight_line=straight_line,
+        tactile=tactile,
         seconds=time.perf_counter() - t0,
     )
     return result, recorder, env

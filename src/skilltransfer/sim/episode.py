@@ -36,10 +36,12 @@ def run_episode(
     before=None,
     env=None,
     fresh_library: bool = False,
+    tactile: bool = False,
 ) -> tuple[RunReport, FrameRecorder | None, object]:
     """Reset the scene's state in ``store`` from its MJCF (unless ``fresh_library`` says it
-    was just done), build (or reuse) the simulated env, reset it with ``seed`` and execute.
-    Returns the report, the frames and the env."""
+    was just done), build (or reuse) the simulated env, reset it with ``seed`` and execute;
+    with ``tactile``, the in-hand rotation is measured and corrected before every stack
+    (:mod:`skilltransfer.sim.tactile_loop`). Returns the report, the frames and the env."""
     graph = scene_from_mjcf(scene_file) if fresh_library else reset_scene(store, scene_file)
     if record:
         headless_gl()
@@ -48,6 +50,17 @@ def run_episode(
     env.reseed(seed)
     env.reset()
     recorder = FrameRecorder(env) if record else None
+    corrector = None
+    if tactile:
+        from skilltransfer.sim.tactile_loop import TactileCorrector
+
+        corrector = TactileCorrector(seed)
+
+        def before(prims, st):  # the tactile correction right before each stack
+            if st.action == "stack":
+                corrector.correct(prims)
+            return None
+
     report = execute(
         env,
         store,
@@ -59,4 +72,6 @@ def run_episode(
         on_step=recorder,
         before=before,
     )
+    if corrector is not None:
+        report.tactile = [r.model_dump() for r in corrector.readings]
     return report, recorder, env

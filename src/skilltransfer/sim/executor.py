@@ -42,6 +42,8 @@ class RunReport(BaseModel):
     cups_stacked: int = 0
     cups: int = 0
     steps: int = 0
+    tactile: list[dict] = Field(default_factory=list)
+    """The tactile readings before each stack (empty without the tactile correction)."""
     trace: list[list[float]] = Field(default_factory=list, exclude=True)
     """End-effector position after every control step, scene frame, m."""
     joint_trace: list[tuple[float, float]] = Field(default_factory=list, exclude=True)

@@ -195,6 +195,16 @@ class Primitives:
         final = self.move_to(goal, tol=tol, max_steps=120)
         return final.model_copy(update={"steps": steps + final.steps})
 
+    def rotate_held(self, turn: Rotation, steps: int = 30) -> None:
+        """Turn the gripper (and what it holds) by ``turn`` (world frame) about the
+        end-effector point, holding its position; the in-hand offset turns with it."""
+        self.grasp_rotation = turn * self.grasp_rotation
+        if self.in_hand is not None:
+            self.in_hand = turn.apply(self.in_hand)
+        eef, _ = self.env.eef_pose()
+        for _ in range(steps):
+            self._act(eef, self.grasp_rotation, self.grip)
+
     def set_gripper(self, command: float, steps: int = 25) -> None:
         self.grip = command
         eef, q = self.env.eef_pose()

@@ -7,11 +7,11 @@
     </body>
     <body name="mug_a" pos="0.0 -0.12 0.0405">
       <freejoint name="mug_a_free"/>
-      <geom name="mug_a_shell" type="cylinder" size="0.03 0.04" mass="0.12" friction="1.5 0.01 0.001"/>
+      <geom name="mug_a_shell" type="cylinder" size="0.03 0.04" mass="0.12" friction="1.5 0.01 0.001" condim="4"/>
     </body>
     <body name="mug_b" pos="0.0 0.12 0.0405">
       <freejoint name="mug_b_free"/>
-      <geom name="mug_b_shell" type="cylinder" size="0.03 0.04" mass="0.12" friction="1.5 0.01 0.001"/>
+      <geom name="mug_b_shell" type="cylinder" size="0.03 0.04" mass="0.12" friction="1.5 0.01 0.001" condim="4"/>
     </body>
   </worldbody>
 </mujoco>

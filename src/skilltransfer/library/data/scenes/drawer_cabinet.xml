@@ -36,7 +36,7 @@
     </body>
     <body name="cup_1" pos="0.30 -0.08 0.0715">
       <freejoint name="cup_1_free"/>
-      <geom name="cup_1_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
+      <geom name="cup_1_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001" condim="4"/>
       <geom class="stripe" name="cup_1_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.15 0.3 0.8 1"/>
       <geom class="stripe" name="cup_1_stripe1" pos="0.0153 0.0264 0" quat="0.86603 0 0 0.50000" rgba="0.15 0.3 0.8 1"/>
       <geom class="stripe" name="cup_1_stripe2" pos="-0.0152 0.0264 0" quat="0.50000 0 0 0.86603" rgba="0.15 0.3 0.8 1"/>
@@ -46,7 +46,7 @@
     </body>
     <body name="cup_2" pos="0.30 0.08 0.0715">
       <freejoint name="cup_2_free"/>
-      <geom name="cup_2_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001"/>
+      <geom name="cup_2_shell" type="cylinder" size="0.03 0.04" mass="0.12" rgba="0.92 0.92 0.9 1" friction="1.5 0.01 0.001" condim="4"/>
       <geom class="stripe" name="cup_2_stripe0" pos="0.0305 0.0000 0" quat="1.00000 0 0 0.00000" rgba="0.8 0.2 0.15 1"/>
       <geom class="stripe" name="cup_2_stripe1" pos="0.0153 0.0264 0" quat="0.86603 0 0 0.50000" rgba="0.8 0.2 0.15 1"/>
       <geom class="stripe" name="cup_2_stripe2" pos="-0.0152 0.0264 0" quat="0.50000 0 0 0.86603" rgba="0.8 0.2 0.15 1"/>
