@@ -11,7 +11,8 @@ HAND_HEIGHT = 0.15
 """Height of that capsule above the end-effector site."""
 
 FOOTPRINT = [
-    *[(s * 0.07, 0.0, -0.006, 0.065) for s in (1, -1)],  # fingertips and pads
+    # fingertips and pads, open and along their closing sweep towards a 3 cm object
+    *[(s * u, 0.0, -0.006, 0.065) for s in (1, -1) for u in (0.045, 0.06, 0.07)],
     *[(s * 0.095, 0.0, 0.03, 0.165) for s in (1, -1)],  # inner and outer fingers
     *[(s * 0.03, t * 0.035, 0.117, 0.21) for s in (1, -1) for t in (1, -1)],  # the hand
 ]
