@@ -115,21 +115,29 @@ def main() -> None:
     args = parser.parse_args()
     planners = {"A*": astar}
     try:
-        import ompl  # noqa: F401
+        from ompl import util as ompl_util
 
+        ompl_util.setLogLevel(ompl_util.LOG_WARN)  # keep stdout for the JSON
         planners["RRTConnect"] = ompl_planner("RRTConnect", args.ompl_time)
         planners["PRMstar"] = ompl_planner("PRMstar", args.ompl_time)
     except ImportError:
         print("ompl is not installed: A* only (pip install ompl==2.0.1)")
     rows: dict[str, dict[str, list]] = {}
+    detours: dict[str, dict[str, dict | None]] = {}
     with tempfile.TemporaryDirectory() as tmp, open_library(Path(tmp) / "lib") as lib:
         for scene, vmap, queries in workspaces(lib):
-            for a, b in queries:
+            for label, a, b in queries:
                 astar(vmap, a, b)  # numba compile or cache load outside the timing
                 for name, solve in planners.items():
                     for _ in range(args.repeats if name == "A*" else 1):
-                        rows.setdefault(scene, {}).setdefault(name, []).append(solve(vmap, a, b))
-    out = {scene: {name: summarise(r) for name, r in by.items()} for scene, by in rows.items()}
+                        result = solve(vmap, a, b)
+                        rows.setdefault(scene, {}).setdefault(name, []).append(result)
+                    if label == "detour":
+                        detours.setdefault(scene, {})[name] = result
+    out = {
+        scene: {name: {**summarise(r), "detour": detours[scene][name]} for name, r in by.items()}
+        for scene, by in rows.items()
+    }
     print(json.dumps(out, indent=2))
 
 
