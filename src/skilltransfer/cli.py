@@ -10,7 +10,6 @@ from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -409,17 +408,24 @@ def baseline_train_sac(
     out: Annotated[Path, typer.Option(help="output directory")] = Path("runs/sac"),
     episode_steps: Annotated[int, typer.Option(help="steps per episode")] = 250,
     seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    checkpoint_every: Annotated[
+        int, typer.Option(help="save a checkpoint every N steps (0: only the final model)")
+    ] = 25_000,
 ) -> None:
     """Train SAC on "open the drawer"; saves model.zip and the training curve."""
     from skilltransfer.experiments.sac_baseline import train_sac
 
-    if steps < 1 or episode_steps < 1:
-        raise LibraryError("--steps and --episode-steps must be positive")
-    curve = train_sac(steps, out, episode_steps=episode_steps, seed=seed)
-    rewards = curve["episode_rewards"]
+    if steps < 1 or episode_steps < 1 or checkpoint_every < 0:
+        raise LibraryError("--steps and --episode-steps must be positive, --checkpoint-every >= 0")
+    curve = train_sac(
+        steps, out, episode_steps=episode_steps, seed=seed, checkpoint_every=checkpoint_every
+    )
+    rewards, opened = curve["episode_rewards"], curve["episode_opened"]
+    last = opened[-20:]
     console.print(
         f"trained {steps} steps, {len(rewards)} episodes; last episode reward "
-        f"{rewards[-1] if rewards else float('nan'):.2f}; wrote {out}"
+        f"{rewards[-1] if rewards else float('nan'):.2f}; drawer opened in "
+        f"{sum(last)}/{len(last)} of the last training episodes; wrote {out}"
     )
 
 
@@ -597,80 +603,43 @@ def experiment_transfer(
         Path | None, typer.Option(help="a SAC model trained on the drawer (baseline train-sac)")
     ] = None,
     out: Annotated[Path, typer.Option(help="output directory")] = Path("results"),
+    resume: Annotated[
+        bool, typer.Option(help="keep the episodes OUT/transfer.json already holds")
+    ] = False,
     as_json: JsonFlag = False,
 ) -> None:
     """Paper Table I: ours (A* and tactile correction), without the tactile correction, with
     straight-line motion, and SAC direct transfer."""
     from rich.progress import track
 
-    from skilltransfer.experiments.transfer import (
-        method_summary,
-        transfer_and_run,
-        write_transfer_results,
-    )
+    from skilltransfer.experiments.transfer import run_transfer_experiment
 
     if episodes < 1:
         raise LibraryError("--episodes: must be at least 1")
+    if sac_model is not None and not sac_model.is_file():
+        raise LibraryError(f"{sac_model}: no saved SAC model (see baseline train-sac)")
     scene = scene or shipped_scene(TRANSFER_SCENE)
-    methods = []
-    per_episode: dict[str, list] = {}
     directory = Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
     with open_library(directory) as lib:
-        variants = (
-            ("ours", False, True),
-            ("ours, no tactile", False, False),
-            ("ours, straight-line", True, True),
-        )
-        for name, straight, tactile in variants:
-            env, rows = None, []
-            for seed in track(range(episodes), description=name, console=console):
-                result, _, env = transfer_and_run(
-                    lib, scene, task, seed, straight_line=straight, tactile=tactile, env=env
-                )
-                rows.append({**result.summary(), "seconds": result.seconds})
-            if env is not None:
-                env.close()
-            per_episode[name] = rows
-            methods.append(
-                method_summary(
-                    name,
-                    [r["success"] for r in rows],
-                    {
-                        "opened_rate": float(
-                            np.mean(
-                                [bool(r["opened"] and r["opened"]["fraction"] >= 0.7) for r in rows]
-                            )
-                        ),
-                        "mean_cups_stacked": float(np.mean([r["cups_stacked"] for r in rows])),
-                    },
-                )
+        try:
+            results, js, png = run_transfer_experiment(
+                lib,
+                scene,
+                task,
+                episodes,
+                out,
+                sac_model=sac_model,
+                resume=resume,
+                progress=lambda it, description: track(it, description, console=console),
             )
-    if sac_model is not None:
-        from skilltransfer.experiments.sac_baseline import evaluate
-
-        if not sac_model.is_file():
-            raise LibraryError(f"{sac_model}: no saved SAC model (see baseline train-sac)")
-        ev = evaluate(sac_model, "door", episodes=episodes, seed=0)
-        k = int(ev["successes"])
-        methods.append(
-            method_summary(
-                "SAC direct transfer",
-                [True] * k + [False] * (episodes - k),
-                {
-                    "opened_rate": k / episodes,
-                    "note": "success = door opened; the policy has no stacking skill",
-                },
-            )
-        )
-    results = {
-        "episodes": episodes,
-        "scene": str(scene),
-        "methods": methods,
-        "per_episode": per_episode,
-    }
-    js, png = write_transfer_results(results, out)
+        except ValueError as err:
+            raise LibraryError(str(err)) from err
+    methods = results["methods"]
+    sac_drawer = results.get("sac_on_drawer")
     if as_json:
-        _print_json({"methods": methods, "json": str(js), "figure": str(png)})
+        _print_json(
+            {"methods": methods, "sac_on_drawer": sac_drawer, "json": str(js), "figure": str(png)}
+        )
     else:
         table = Table(title=f"transfer to {Path(scene).stem}, {episodes} seeds")
         for col in ("method", "success", "95% Wilson"):
@@ -682,6 +651,11 @@ def experiment_transfer(
                 f"[{m['wilson95'][0]:.2f}, {m['wilson95'][1]:.2f}]",
             )
         console.print(table)
+        if sac_drawer:
+            console.print(
+                f"SAC on the drawer it was trained on: {sac_drawer['successes']}/"
+                f"{sac_drawer['episodes']} opened"
+            )
         console.print(f"wrote {js} and {png}")
 
 

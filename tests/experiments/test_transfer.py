@@ -78,3 +78,70 @@ def test_wilson_intervals() -> None:
     assert lo == pytest.approx(0.0, abs=1e-9) and hi == pytest.approx(0.2775, abs=1e-3)
     lo, hi = transfer.wilson_interval(8, 10)
     assert lo == pytest.approx(0.4902, abs=1e-3) and hi == pytest.approx(0.9433, abs=1e-3)
+
+
+def test_the_experiment_checkpoints_every_episode_and_resumes(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    calls: list[tuple[int, bool, bool]] = []
+
+    class Stopped(Exception):
+        pass
+
+    class Fake:
+        seconds = 0.0
+
+        def __init__(self, seed: int, ok: bool):
+            self.seed, self.ok = seed, ok
+
+        def summary(self) -> dict:
+            return {
+                "success": self.ok,
+                "seed": self.seed,
+                "plan_valid": True,
+                "subtasks": [],
+                "opened": {"joint": "door_hinge", "displacement": 1.5, "fraction": 0.95},
+                "stacked": self.ok,
+                "cups_stacked": 2 if self.ok else 0,
+                "cups": 2,
+            }
+
+    def fake_run(store, scene, task, seed, straight_line=False, tactile=True, env=None):
+        calls.append((seed, straight_line, tactile))
+        if calls == [
+            (0, False, True),
+            (1, False, True),
+            (2, False, True),
+            (0, False, False),
+            (1, False, False),
+        ]:
+            raise Stopped  # stopped in the middle of the second method
+        return Fake(seed, ok=not straight_line and seed != 1), None, None
+
+    monkeypatch.setattr(transfer, "transfer_and_run", fake_run)
+    scene = shipped_scene("door_cabinet")
+    with open_library(tmp_path / "lib") as lib:
+        with pytest.raises(Stopped):
+            transfer.run_transfer_experiment(lib, scene, "the task", 3, tmp_path / "out")
+        saved = json.loads((tmp_path / "out" / "transfer.json").read_text())
+        assert [r["seed"] for r in saved["per_episode"]["ours"]] == [0, 1, 2]
+        assert [r["seed"] for r in saved["per_episode"]["ours, no tactile"]] == [0]
+        calls.clear()
+        results, js, png = transfer.run_transfer_experiment(
+            lib, scene, "the task", 3, tmp_path / "out", resume=True
+        )
+        # only what was missing ran: seeds 1 and 2 without tactile, then the straight-line runs
+        assert calls == [
+            (1, False, False),
+            (2, False, False),
+            (0, True, True),
+            (1, True, True),
+            (2, True, True),
+        ]
+        ours, _, straight = results["methods"]
+        assert (ours["successes"], ours["episodes"], straight["successes"]) == (2, 3, 0)
+        assert ours["mean_cups_stacked"] == pytest.approx(4 / 3) and png.stat().st_size > 0
+        with pytest.raises(ValueError, match="task"):
+            transfer.run_transfer_experiment(
+                lib, scene, "another task", 3, tmp_path / "out", resume=True
+            )

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -22,14 +23,24 @@ def make_env(name: str, episode_steps: int) -> OpenArticulatedEnv:
 
 
 def train_sac(
-    steps: int, out: Path, episode_steps: int = 250, seed: int = 0, progress: bool = True
+    steps: int,
+    out: Path,
+    episode_steps: int = 250,
+    seed: int = 0,
+    progress: bool = True,
+    checkpoint_every: int = 0,
 ) -> dict[str, Any]:
-    """Train SAC on the drawer; writes model.zip, curve.json and curve.png to ``out``."""
+    """Train SAC on the drawer; writes model.zip, curve.json and curve.png to ``out`` (and
+    ``checkpoints/sac_<steps>_steps.zip`` every ``checkpoint_every`` steps when positive)."""
+    import torch
     from stable_baselines3 import SAC
     from stable_baselines3.common.monitor import Monitor
 
+    torch.set_num_threads(1)  # small MLPs: one thread is as fast and leaves the other cores free
     out.mkdir(parents=True, exist_ok=True)
-    env = Monitor(make_env("drawer", episode_steps))
+    env = Monitor(make_env("drawer", episode_steps), info_keywords=("ever_opened",))
+    opened: list[bool] = []
+    env.results_writer = _Rows(opened)
     model = SAC(
         "MlpPolicy",
         env,
@@ -40,7 +51,11 @@ def train_sac(
         device="cpu",
         verbose=0,
     )
-    model.learn(total_timesteps=steps, progress_bar=progress)
+    from stable_baselines3.common.callbacks import CheckpointCallback
+
+    every = max(checkpoint_every, 1) if checkpoint_every else steps + 1
+    checkpoints = CheckpointCallback(every, str(out / "checkpoints"), name_prefix="sac")
+    model.learn(total_timesteps=steps, progress_bar=progress, callback=checkpoints)
     model.save(out / "model.zip")
     rewards = [float(r) for r in env.get_episode_rewards()]
     lengths = [int(n) for n in env.get_episode_lengths()]
@@ -50,20 +65,34 @@ def train_sac(
         "seed": seed,
         "episode_rewards": rewards,
         "episode_lengths": lengths,
+        "episode_opened": opened,
     }
     (out / "curve.json").write_text(json.dumps(curve, indent=2))
-    _plot_curve(rewards, out / "curve.png")
+    _plot_curve(rewards, out / "curve.png", opened)
     env.close()
     return curve
 
 
-def _plot_curve(rewards: list[float], path: Path) -> None:
+class _Rows:
+    """Stands in for Monitor's CSV writer: keeps whether each episode opened the joint."""
+
+    def __init__(self, opened: list[bool]):
+        self.opened = opened
+
+    def write_row(self, info: dict) -> None:
+        self.opened.append(bool(info["ever_opened"]))
+
+    def close(self) -> None:
+        pass
+
+
+def _plot_curve(rewards: list[float], path: Path, opened: list[bool] | None = None) -> None:
     plt = pyplot()
 
-    fig, ax = plt.subplots(figsize=(5, 3))
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
     ax.plot(rewards, lw=0.8, label="episode reward")
-    if len(rewards) >= 10:
-        k = max(len(rewards) // 20, 5)
+    k = max(len(rewards) // 20, 5)
+    if len(rewards) >= k:
         ax.plot(
             np.arange(k - 1, len(rewards)),
             np.convolve(rewards, np.ones(k) / k, "valid"),
@@ -72,35 +101,57 @@ def _plot_curve(rewards: list[float], path: Path) -> None:
     ax.set_xlabel("episode")
     ax.set_ylabel("reward")
     ax.set_title("SAC on open the drawer")
-    ax.legend()
+    if opened and len(opened) >= k:
+        right = ax.twinx()
+        rate = np.convolve(np.asarray(opened, float), np.ones(k) / k, "valid")
+        right.plot(np.arange(k - 1, len(opened)), rate, color="tab:green", lw=1, label="opened")
+        right.set_ylim(0, 1.05)
+        right.set_ylabel(f"opened >= 70%, mean of {k}", color="tab:green")
+    ax.legend(loc="upper left")
     save(fig, path)
 
 
 def evaluate(
-    model_path: Path, env_name: str, episodes: int, episode_steps: int = 250, seed: int = 1000
+    model_path: Path,
+    env_name: str,
+    episodes: int,
+    episode_steps: int = 250,
+    seed: int = 1000,
+    progress: Callable | None = None,
 ) -> dict[str, Any]:
-    """Successes of a saved SAC policy (deterministic actions) on ``env_name``."""
+    """Successes of a saved SAC policy (deterministic actions) on ``env_name``, seeds
+    ``seed .. seed + episodes - 1``; an episode succeeds when the joint is opened at least 70% at
+    any step. ``progress(iterable, description)`` wraps the episode loop."""
     from stable_baselines3 import SAC
 
     if not model_path.is_file():
         raise FileNotFoundError(f"{model_path}: no saved SAC model")
     model = SAC.load(model_path, device="cpu")
     env = make_env(env_name, episode_steps)
-    successes, fractions = 0, []
-    for k in range(episodes):
+    track = progress or (lambda it, description: it)
+    rows = []
+    for k in track(range(episodes), description=f"SAC on the {env_name}"):
         obs, info = env.reset(seed=seed + k)
-        done = False
+        done, best = False, 0.0
         while not done:
             action, _ = model.predict(obs, deterministic=True)
             obs, _, terminated, truncated, info = env.step(action)
+            best = max(best, float(info["opened_fraction"]))
             done = terminated or truncated
-        successes += bool(info["success"])
-        fractions.append(float(info["opened_fraction"]))
+        rows.append(
+            {
+                "seed": seed + k,
+                "success": bool(info["ever_opened"]),
+                "opened_fraction": round(float(info["opened_fraction"]), 4),
+                "max_opened_fraction": round(best, 4),
+            }
+        )
     env.close()
     return {
         "env": env_name,
         "episodes": episodes,
-        "successes": successes,
-        "mean_opened_fraction": round(float(np.mean(fractions)), 3),
+        "successes": sum(r["success"] for r in rows),
+        "mean_opened_fraction": round(float(np.mean([r["opened_fraction"] for r in rows])), 3),
         "seeds": [seed, seed + episodes - 1],
+        "per_episode": rows,
     }

@@ -142,6 +142,125 @@ def method_summary(name: str, successes: list[bool], extra: dict | None = None) 
     }
 
 
+VARIANTS: tuple[tuple[str, bool, bool], ...] = (
+    # (method, straight-line motion, tactile correction)
+    ("ours", False, True),
+    ("ours, no tactile", False, False),
+    ("ours, straight-line", True, True),
+)
+SAC_METHOD = "SAC direct transfer"
+
+
+def _opened(row: dict) -> bool:
+    return bool(row.get("opened") and row["opened"]["fraction"] >= 0.7)
+
+
+def _load_checkpoint(path: Path, scene: str, task: str) -> dict[str, dict[int, dict]]:
+    """Per-method rows by seed from an earlier ``transfer.json`` of the same scene and task."""
+    if not path.is_file():
+        return {}
+    try:
+        old = json.loads(path.read_text())
+    except json.JSONDecodeError as err:
+        raise ValueError(
+            f"{path}: not a transfer results JSON ({err}); move it or drop --resume"
+        ) from err
+    if old.get("scene") != scene or old.get("task") != task:
+        raise ValueError(
+            f"{path}: results are for scene {old.get('scene')!r} and task {old.get('task')!r}, "
+            f"not {scene!r} and {task!r}; use another --out or drop --resume"
+        )
+    return {
+        name: {int(r["seed"]): r for r in rows if r.get("seed") is not None}
+        for name, rows in old.get("per_episode", {}).items()
+    }
+
+
+def run_transfer_experiment(
+    store: LibraryStore,
+    scene_file: str | Path,
+    task_text: str,
+    episodes: int,
+    out_dir: Path,
+    sac_model: Path | None = None,
+    resume: bool = False,
+    progress: Callable | None = None,
+) -> tuple[dict, Path, Path]:
+    """Paper Table I over seeds 0..episodes-1, the same seeds for every method.
+
+    Ours and its ablations (:data:`VARIANTS`), plus SAC direct transfer when ``sac_model`` is
+    given (success = the door opened, and SAC's success on the drawer it was trained on).
+    ``transfer.json`` is rewritten after every episode; with ``resume`` the episodes it already
+    holds are kept, not run again. ``progress(iterable, description)`` wraps the seed loops.
+    """
+    scene, js = str(scene_file), out_dir / "transfer.json"
+    done = _load_checkpoint(js, scene, task_text) if resume else {}
+    track = progress or (lambda it, description: it)
+    per_episode: dict[str, list] = {}
+    results: dict = {"episodes": episodes, "scene": scene, "task": task_text}
+
+    def checkpoint(methods: list[dict], plot: bool = True) -> tuple[Path, Path]:
+        full = {**results, "methods": methods, "per_episode": per_episode}
+        if plot:
+            return write_transfer_results(full, out_dir)
+        out_dir.mkdir(parents=True, exist_ok=True)
+        js.write_text(json.dumps(full, indent=2))
+        return js, out_dir / "transfer.png"
+
+    methods: list[dict] = []
+    for name, straight, tactile in VARIANTS:
+        env, rows, cached = None, [], done.get(name, {})
+        per_episode[name] = rows
+        for seed in track(range(episodes), description=name):
+            if seed in cached:
+                rows.append(cached[seed])
+                continue
+            result, _, env = transfer_and_run(
+                store, scene_file, task_text, seed, straight_line=straight, tactile=tactile, env=env
+            )
+            rows.append({**result.summary(), "seed": seed, "seconds": result.seconds})
+            checkpoint(methods, plot=False)
+        if env is not None:
+            env.close()
+        methods.append(
+            method_summary(
+                name,
+                [r["success"] for r in rows],
+                {
+                    "opened_rate": float(np.mean([_opened(r) for r in rows])),
+                    "mean_cups_stacked": float(np.mean([r["cups_stacked"] for r in rows])),
+                },
+            )
+        )
+        checkpoint(methods)
+    if sac_model is not None:
+        from skilltransfer.experiments.sac_baseline import evaluate
+
+        door = evaluate(sac_model, "door", episodes=episodes, seed=0, progress=progress)
+        drawer = evaluate(sac_model, "drawer", episodes=episodes, seed=0, progress=progress)
+        per_episode[SAC_METHOD] = door["per_episode"]
+        methods.append(
+            method_summary(
+                SAC_METHOD,
+                [r["success"] for r in door["per_episode"]],
+                {
+                    "opened_rate": door["successes"] / episodes,
+                    "mean_opened_fraction": door["mean_opened_fraction"],
+                    "note": "success = door opened; the policy has no stacking skill",
+                },
+            )
+        )
+        results["sac_on_drawer"] = {
+            **method_summary(
+                "SAC on the drawer (trained task)", [r["success"] for r in drawer["per_episode"]]
+            ),
+            "mean_opened_fraction": drawer["mean_opened_fraction"],
+            "model": str(sac_model),
+        }
+    js, png = checkpoint(methods)
+    return {**results, "methods": methods, "per_episode": per_episode}, js, png
+
+
 def write_transfer_results(results: dict, out_dir: Path) -> tuple[Path, Path]:
     """JSON and a bar chart with the Wilson intervals."""
     from skilltransfer.experiments.figures import pyplot, save

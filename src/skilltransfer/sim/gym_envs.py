@@ -1,11 +1,19 @@
 """Gymnasium environments "open the drawer" and "open the door" (same spaces, paper's reward).
 
 Observation (float32, 15): end-effector position (3, scene frame, m) and orientation (4,
-w-x-y-z), gripper opening (1, 0 open to 1 closed), handle position (3), handle minus
-end-effector (3), joint opening fraction (1). Action (7, in [-1, 1]): OSC_POSE deltas (3
-position, 3 axis-angle) and the gripper command. Reward: 2 on success (the joint opened at least
-70% of its range), else ``0.25 * (1 - tanh(10 d))`` with d the gripper-to-handle distance (m).
-Success terminates the episode; the time limit truncates it.
+w-x-y-z), gripper closure (1, 0 open to 1 closed), handle position (3), handle minus
+end-effector (3), joint opening fraction (1).
+
+Action (4, in [-1, 1]): end-effector position deltas (OSC_POSE, 1 = 5 cm a step) and the gripper
+command (-1 open, 1 closed). The orientation is held by the env: pointing down, fingers closing
+across the handle's bar (the rule the skill library's grasp uses), so the policy need not learn
+the wrist; the 7-D OSC_POSE action of the paper's robosuite setup made SAC's exploration hopeless
+within the budgets here.
+
+Reward (paper, Sec. IV-B): 2 at each step the joint is opened at least 70% of its range, else
+``0.25 * (1 - tanh(10 d))`` with d the end-effector-to-handle distance (m). Episodes have a fixed
+length as in the paper (truncated, never terminated), so that staying open is worth more than
+hovering at the handle; ``info["ever_opened"]`` says whether the 70% was reached at any step.
 """
 
 from __future__ import annotations
@@ -15,6 +23,7 @@ from typing import ClassVar
 
 import gymnasium as gym
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from skilltransfer.library.paths import shipped_scene
 from skilltransfer.sim.errors import SimError
@@ -48,8 +57,10 @@ class OpenArticulatedEnv(gym.Env):
         self.handle, self.joint = find_handle(self.sim.initial_graph)
         self.max_steps = max_steps
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, (15,), np.float32)
-        self.action_space = gym.spaces.Box(-1.0, 1.0, (7,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (4,), np.float32)
         self._steps = 0
+        self._ever_opened = False
+        self._hold: Rotation | None = None
 
     def _obs(self) -> np.ndarray:
         eef, q = self.sim.eef_pose()
@@ -69,23 +80,37 @@ class OpenArticulatedEnv(gym.Env):
         self.sim.reseed(0 if seed is None else int(seed))
         self.sim.reset()
         self._steps = 0
+        self._ever_opened = False
+        self._hold = self._grasp_orientation()
         return self._obs(), {"opened_fraction": self.sim.opened_fraction(self.joint)}
 
+    def _grasp_orientation(self) -> Rotation:
+        """Pointing down, fingers closing across the handle's longest horizontal extent."""
+        from skilltransfer.sim.primitives import Primitives
+
+        part = self.sim.initial_graph.part(self.handle)
+        geom = max(part.geoms, key=lambda g: float(np.max(g.half_extents[:2])), default=None)
+        extents = np.asarray(geom.half_extents if geom else part.half_extents)
+        bar = np.eye(3)[int(np.argmax(extents[:2]))]
+        return Primitives(self.sim).closing_rotation(np.cross([0.0, 0.0, -1.0], bar))
+
     def step(self, action):
-        action = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
-        self.sim.step(action)
+        from skilltransfer.sim.primitives import ROT_SCALE
+
+        a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
+        if a.shape != (4,):
+            raise SimError(f"action: expected shape (4,), got {a.shape}")
+        _, q = self.sim.eef_pose()
+        err = (self._hold * Rotation.from_quat(q, scalar_first=True).inv()).as_rotvec()
+        self.sim.step(np.concatenate([a[:3], np.clip(err / ROT_SCALE, -1.0, 1.0), a[3:]]))
         self._steps += 1
         frac = self.sim.opened_fraction(self.joint)
         success = frac >= OPENED_FRACTION
+        self._ever_opened |= success
         reward = 2.0 if success else 0.25 * (1.0 - np.tanh(10.0 * self._distance()))
-        truncated = self._steps >= self.max_steps and not success
-        return (
-            self._obs(),
-            float(reward),
-            bool(success),
-            bool(truncated),
-            {"opened_fraction": frac, "success": success},
-        )
+        truncated = self._steps >= self.max_steps
+        info = {"opened_fraction": frac, "success": success, "ever_opened": self._ever_opened}
+        return self._obs(), float(reward), False, bool(truncated), info
 
     def close(self) -> None:
         self.sim.close()
