@@ -1,6 +1,9 @@
 """Benchmark (not a test): contour extraction frames per second at 320x240 on one core.
 
 Run: .venv/bin/python benchmarks/tactile_bench.py
+
+``*_fps`` is frames per second of wall time; ``*_cpu_fps`` per second of this process's CPU
+time, which is what one free core would give when other jobs share the machine.
 """
 
 from __future__ import annotations
@@ -29,12 +32,13 @@ def main() -> None:
     result = {}
     for method in ("adaptive", "fixed"):
         for with_ref in (True, False):
-            n, start = 0, time.perf_counter()
+            n, start, cpu = 0, time.perf_counter(), time.process_time()
             while time.perf_counter() - start < 3.0:
                 extract(frames[n % 4], ref if with_ref else None, method)
                 n += 1
-            key = f"{method}{'' if with_ref else '_no_reference'}_fps"
-            result[key] = round(n / (time.perf_counter() - start), 1)
+            key = f"{method}{'' if with_ref else '_no_reference'}"
+            result[f"{key}_fps"] = round(n / (time.perf_counter() - start), 1)
+            result[f"{key}_cpu_fps"] = round(n / (time.process_time() - cpu), 1)
     print(json.dumps(result, indent=2))
 
 

@@ -141,6 +141,7 @@ def test_the_experiment_checkpoints_every_episode_and_resumes(
         ours, _, straight = results["methods"]
         assert (ours["successes"], ours["episodes"], straight["successes"]) == (2, 3, 0)
         assert ours["mean_cups_stacked"] == pytest.approx(4 / 3) and png.stat().st_size > 0
+        assert json.loads(js.read_text())["methods"] == results["methods"]
         with pytest.raises(ValueError, match="task"):
             transfer.run_transfer_experiment(
                 lib, scene, "another task", 3, tmp_path / "out", resume=True

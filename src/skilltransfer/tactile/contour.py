@@ -50,6 +50,9 @@ MIN_EDGE_PIXELS = 30
 """Fewer contour points than this means no contact."""
 FAMILY_TOLERANCE_DEG = 6.0
 """Hough segments within this of the dominant direction form its line family."""
+HOUGH_THETA = np.pi / 180
+"""Hough angle resolution, rad. 2 degrees would halve the Hough time but doubled the mean
+stripe-angle error (0.10 -> 0.19 degrees, max 0.53) in ``experiment tactile``."""
 
 
 class Line(BaseModel):
@@ -66,12 +69,22 @@ class Contour(BaseModel):
     model_config = ConfigDict(arbitrary_types_allowed=True)
     points: np.ndarray = Field(description="N x 2 contour points (x, y), pixels")
     texture_points: np.ndarray = Field(description="K x 2 texture-band edge points (x, y)")
-    lines: list[Line]
+    segments: np.ndarray = Field(description="L x 4 Hough segments (x1, y1, x2, y2), pixels")
     dominant_angle_deg: float | None
     T_texture: float
     thresholds: tuple[float, float]
     contact: bool
     method: Method
+
+    @property
+    def lines(self) -> list[Line]:
+        """The Hough segments with their directions in [0, 180) degrees."""
+        d = self.segments[:, 2:] - self.segments[:, :2]
+        angles = np.round(np.rad2deg(np.arctan2(d[:, 1], d[:, 0])) % 180.0, 3)
+        return [
+            Line(x1=x1, y1=y1, x2=x2, y2=y2, angle_deg=a)
+            for (x1, y1, x2, y2), a in zip(self.segments.tolist(), angles.tolist(), strict=True)
+        ]
 
     def to_json(self) -> dict:
         return {
@@ -85,58 +98,72 @@ class Contour(BaseModel):
 
 
 def intensity(frame: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray:
-    """Float 0-255 image: the frame's mean channel, or its absolute difference to ``reference``."""
-    f = frame.astype(np.float32)
+    """Float 0-255 image: the frame's mean channel, or the sum over channels of its absolute
+    difference to ``reference`` (uint8 frames; OpenCV, so one pass over the pixels)."""
     if reference is None:
-        return f.mean(axis=2)
+        return cv2.transform(frame.astype(np.float32), _MEAN)
     if reference.shape != frame.shape:
         raise TactileError(f"reference frame {reference.shape} differs from frame {frame.shape}")
-    return np.abs(f - reference.astype(np.float32)).sum(axis=2)
+    return cv2.transform(cv2.absdiff(frame, reference).astype(np.float32), _SUM)
+
+
+_MEAN = np.full((1, 3), 1.0 / 3.0, np.float32)
+_SUM = np.ones((1, 3), np.float32)
+_TAN_22_5, _TAN_67_5 = math.tan(math.pi / 8), math.tan(3 * math.pi / 8)
 
 
 def gradients(smoothed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Central-difference gradient magnitude and direction (rad); zero on the 1-px border."""
-    gx = np.zeros_like(smoothed)
-    gy = np.zeros_like(smoothed)
-    gx[:, 1:-1] = smoothed[:, 2:] - smoothed[:, :-2]
-    gy[1:-1, :] = smoothed[2:, :] - smoothed[:-2, :]
-    mag = np.hypot(gx, gy)
+    """Central-difference gradient magnitude and quantised direction; zero on the 1-px border.
+
+    Direction (int8): 0 along x, 1 along the (+x, +y) diagonal, 2 along y, 3 along the (+x, -y)
+    diagonal: the gradient angle rounded to 45 degrees, as the suppression uses it.
+    """
+    img = np.ascontiguousarray(smoothed, np.float32)
+    gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=1, borderType=cv2.BORDER_REPLICATE)
+    gy = cv2.Sobel(img, cv2.CV_32F, 0, 1, ksize=1, borderType=cv2.BORDER_REPLICATE)
+    mag = cv2.magnitude(gx, gy)
     mag[0, :] = mag[-1, :] = mag[:, 0] = mag[:, -1] = 0.0
-    return mag, np.arctan2(gy, gx)
+    ax, ay = np.abs(gx), np.abs(gy)
+    direction = np.where(gx * gy > 0, np.int8(1), np.int8(3))
+    direction[ay <= _TAN_22_5 * ax] = 0
+    direction[ay >= _TAN_67_5 * ax] = 2
+    return mag, direction
 
 
 def texture_threshold(mag: np.ndarray) -> float:
     """T_texture = floor(mean of the non-zero gradient values)."""
-    nz = mag[mag > 0]
-    return float(math.floor(nz.mean())) if nz.size else 0.0
+    n = cv2.countNonZero(mag)
+    return float(math.floor(float(mag.sum(dtype=np.float64)) / n)) if n else 0.0
 
 
-def non_maximum_suppression(mag: np.ndarray, theta: np.ndarray) -> np.ndarray:
-    """Keep pixels that are maxima along their gradient direction (4 quantised directions)."""
-    q = np.rint(theta * (4.0 / np.pi)).astype(np.int8) % 4  # 0: x, 1: diag +, 2: y, 3: diag -
-    p = np.pad(mag, 1)
-    c = p[1:-1, 1:-1]
-    neighbours = (
-        (p[1:-1, 2:], p[1:-1, :-2]),
-        (p[2:, 2:], p[:-2, :-2]),
-        (p[2:, 1:-1], p[:-2, 1:-1]),
-        (p[2:, :-2], p[:-2, 2:]),
-    )
-    keep = np.zeros(mag.shape, bool)
-    for k, (a, b) in enumerate(neighbours):
-        keep |= (q == k) & (c >= a) & (c >= b)
-    return np.where(keep, mag, 0.0).astype(mag.dtype)
+def non_maximum_suppression(
+    mag: np.ndarray, direction: np.ndarray, floor: float = 0.0
+) -> np.ndarray:
+    """Keep pixels that are maxima along their quantised gradient direction (see
+    :func:`gradients`); pixels under ``floor`` are zeroed without being examined."""
+    h, w = mag.shape
+    flat = mag.ravel()
+    candidates = mag > floor
+    candidates[0, :] = candidates[-1, :] = candidates[:, 0] = candidates[:, -1] = False
+    idx = np.flatnonzero(candidates)
+    step = np.array([1, w + 1, w, w - 1])[direction.ravel()[idx]]
+    c = flat[idx]
+    keep = idx[(c >= flat[idx + step]) & (c >= flat[idx - step])]
+    out = np.zeros(h * w, mag.dtype)
+    out[keep] = flat[keep]
+    return out.reshape(h, w)
 
 
-def hysteresis(nms: np.ndarray, low: float, high: float) -> np.ndarray:
-    """Weak pixels (>= low) survive when 8-connected to a strong one (>= high)."""
-    weak = nms >= low
-    strong = nms >= high
-    n, labels = cv2.connectedComponents(weak.astype(np.uint8), connectivity=8)
-    has_strong = np.zeros(n, bool)
-    has_strong[np.unique(labels[strong])] = True
-    has_strong[0] = False
-    return has_strong[labels]
+def hysteresis(nms: np.ndarray, low: float, high: float, min_pixels: int = 1) -> np.ndarray:
+    """Weak pixels (>= low) survive when 8-connected to a strong one (>= high), in pieces of at
+    least ``min_pixels`` (a piece that survives is a whole weak component, so one labelling)."""
+    weak = (nms >= low).astype(np.uint8)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(weak, connectivity=8)
+    keep = np.zeros(n, bool)
+    keep[labels[nms >= high]] = True
+    keep &= stats[:, cv2.CC_STAT_AREA] >= min_pixels
+    keep[0] = False
+    return keep[labels]
 
 
 def drop_small(edges: np.ndarray, min_pixels: int = MIN_COMPONENT) -> np.ndarray:
@@ -157,25 +184,23 @@ def _angle_diff(a: np.ndarray, b: float) -> np.ndarray:
     return np.minimum(d, 180.0 - d)
 
 
-def dominant_direction(lines: list[Line], points: np.ndarray) -> float | None:
-    """Length-weighted peak of the segment directions, refined by least squares on the points."""
-    if not lines:
+def dominant_direction(segments: np.ndarray, points: np.ndarray) -> float | None:
+    """Length-weighted peak of the directions of ``segments`` (N x 4: x1, y1, x2, y2), refined
+    by total least squares on the ``points`` (M x 2) that lie on the dominant family."""
+    if len(segments) == 0:
         return None
-    angles = np.array([ln.angle_deg for ln in lines])
-    lengths = np.array([math.hypot(ln.x2 - ln.x1, ln.y2 - ln.y1) for ln in lines])
+    d = segments[:, 2:] - segments[:, :2]
+    angles = np.rad2deg(np.arctan2(d[:, 1], d[:, 0])) % 180.0
+    lengths = np.hypot(d[:, 0], d[:, 1])
     hist = np.bincount(np.round(angles).astype(int) % 180, weights=lengths, minlength=180)
     smooth = sum(np.roll(hist, k) for k in range(-3, 4))
     peak = float(np.argmax(smooth))
-    family = [
-        ln
-        for ln, a in zip(lines, angles, strict=True)
-        if _angle_diff(np.array([a]), peak)[0] <= FAMILY_TOLERANCE_DEG
-    ]
+    family = segments[_angle_diff(angles, peak) <= FAMILY_TOLERANCE_DEG].astype(int)
     # label the pixels within ~1.5 px of each family segment, centre the contour points of each
     # segment on their own mean, and fit one direction to all of them (total least squares)
     label = np.zeros((int(points[:, 1].max()) + 2, int(points[:, 0].max()) + 2), np.int32)
-    for k, ln in enumerate(family, start=1):
-        cv2.line(label, (int(ln.x1), int(ln.y1)), (int(ln.x2), int(ln.y2)), k, thickness=3)
+    for k, (x1, y1, x2, y2) in enumerate(family.tolist(), start=1):
+        cv2.line(label, (x1, y1), (x2, y2), k, thickness=3)
     ids = label[points[:, 1].astype(int), points[:, 0].astype(int)]
     counts = np.bincount(ids, minlength=len(family) + 1)
     sel = (ids > 0) & (counts[ids] >= 5)
@@ -186,8 +211,9 @@ def dominant_direction(lines: list[Line], points: np.ndarray) -> float | None:
         np.column_stack([np.bincount(grp, pts[:, d], minlength=len(family) + 1) for d in (0, 1)])
         / np.maximum(counts, 1)[:, None]
     )
-    _, _, vt = np.linalg.svd(pts - means[grp], full_matrices=False)
-    return round(line_angle(vt[0, 0], vt[0, 1]), 3)
+    centred = pts - means[grp]
+    _, vecs = np.linalg.eigh(centred.T @ centred)  # the major axis of the 2 x 2 scatter
+    return round(line_angle(vecs[0, 1], vecs[1, 1]), 3)
 
 
 def extract(
@@ -197,7 +223,7 @@ def extract(
     if method not in ("adaptive", "fixed"):
         raise TactileError(f"method: expected adaptive or fixed, not {method!r}")
     smoothed = cv2.GaussianBlur(intensity(frame, reference), (0, 0), SIGMA)
-    mag, theta = gradients(smoothed)
+    mag, direction = gradients(smoothed)
     t_texture = texture_threshold(mag)
     if method == "adaptive":
         # the cap keeps a clean (noise-free) frame, whose mean gradient is all edge, usable
@@ -206,37 +232,32 @@ def extract(
         t_low, t_high = (max(f * t_texture, 0.5) for f in TEXTURE_FACTORS)
     else:
         (low, high), (t_low, t_high) = FIXED_THRESHOLDS, FIXED_TEXTURE_THRESHOLDS
-    nms = non_maximum_suppression(mag, theta)
-    edges = drop_small(hysteresis(nms, low, high))
-    texture = drop_small(hysteresis(nms, t_low, t_high)) & ~edges
-    points = _points(edges)
+    nms = non_maximum_suppression(mag, direction, floor=min(low, t_low))
+    edges = hysteresis(nms, low, high, MIN_COMPONENT)
+    texture = hysteresis(nms, t_low, t_high, MIN_COMPONENT) & ~edges
     both = edges | texture
-    contact = int(np.count_nonzero(both & (mag >= CONTACT_GRADIENT))) >= MIN_EDGE_PIXELS
-    lines: list[Line] = []
+    contact = cv2.countNonZero((both & (mag >= CONTACT_GRADIENT)).view(np.uint8)) >= MIN_EDGE_PIXELS
+    segments = np.zeros((0, 4), np.float64)
     if contact:
-        segs = cv2.HoughLinesP(
-            both.astype(np.uint8) * 255,
+        found = cv2.HoughLinesP(
+            both.view(np.uint8) * np.uint8(255),
             rho=1,
-            theta=np.pi / 180,
+            theta=HOUGH_THETA,
             threshold=20,
             minLineLength=15,
             maxLineGap=3,
         )
-        for x1, y1, x2, y2 in [] if segs is None else segs[:, 0, :]:
-            lines.append(
-                Line(
-                    x1=float(x1),
-                    y1=float(y1),
-                    x2=float(x2),
-                    y2=float(y2),
-                    angle_deg=round(line_angle(x2 - x1, y2 - y1), 3),
-                )
-            )
-    return Contour(
+        if found is not None:
+            segments = found[:, 0, :].astype(np.float64)
+    points, texture_points = _points(edges), _points(texture)
+    dominant = (
+        dominant_direction(segments, np.concatenate([points, texture_points])) if contact else None
+    )
+    return Contour.model_construct(
         points=points,
-        texture_points=_points(texture),
-        lines=lines,
-        dominant_angle_deg=dominant_direction(lines, _points(both)) if contact else None,
+        texture_points=texture_points,
+        segments=segments,
+        dominant_angle_deg=dominant,
         T_texture=t_texture,
         thresholds=(float(low), float(high)),
         contact=contact,
