@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
+from scipy.spatial.transform import Rotation
 
 from skilltransfer.library import shipped_scene
 from skilltransfer.sim.errors import SimError
@@ -60,16 +61,50 @@ def test_gym_envs_pass_the_checker_and_share_spaces() -> None:
         assert drawer.observation_space == door.observation_space
         assert drawer.action_space == door.action_space
         obs, _ = drawer.reset(seed=0)
-        _, reward, terminated, truncated, info = drawer.step(np.zeros(7))
+        _, reward, terminated, truncated, info = drawer.step(np.zeros(4))
         dist = float(np.linalg.norm(obs[11:14]))  # handle minus end effector
         assert reward == pytest.approx(0.25 * (1 - np.tanh(10 * dist)), abs=0.01)
         assert not terminated and info["opened_fraction"] < 0.7
         for _ in range(19):
-            *_, terminated, truncated, _ = drawer.step(np.zeros(7))
+            *_, terminated, truncated, _ = drawer.step(np.zeros(4))
         assert truncated and not terminated
+        with pytest.raises(SimError, match="shape"):
+            drawer.step(np.zeros(7))
     finally:
         drawer.close()
         door.close()
+
+
+def test_opening_the_drawer_pays_two_a_step_and_does_not_end_the_episode() -> None:
+    env = open_drawer_env(max_steps=220)
+    try:
+        joint = env.sim.initial_graph.joint_for(env.handle)
+        opening = np.sign(joint.open_position - joint.closed_position) * np.asarray(joint.axis)
+        obs, _ = env.reset(seed=0)
+        phase, rewards, infos = 0, [], []
+        for _ in range(220):
+            eef, handle = obs[:3], obs[8:11]
+            goal = [handle + np.array([0.0, 0.0, 0.08]), handle, handle, handle + 0.05 * opening][
+                min(phase, 2) if phase < 17 else 3
+            ]
+            if phase < 2 and np.linalg.norm(goal - eef) < 0.01:
+                phase += 1
+            elif phase >= 2:
+                phase += 1  # close for 15 steps, then pull
+            grip = 1.0 if phase >= 2 else -1.0
+            act = np.r_[np.clip((goal - eef) / 0.05, -1, 1), grip]
+            obs, reward, terminated, truncated, info = env.step(act)
+            assert not terminated
+            rewards.append(reward)
+            infos.append(info)
+        opened = [i["success"] for i in infos]
+        assert any(opened) and infos[-1]["ever_opened"] and truncated
+        assert all(r == 2.0 for r, o in zip(rewards, opened, strict=True) if o)
+        # the env holds the grasp orientation (fingers across the bar), whatever the policy does
+        turn = Rotation.from_quat(obs[3:7], scalar_first=True) * env.held_orientation.inv()
+        assert turn.magnitude() < np.deg2rad(5)
+    finally:
+        env.close()
 
 
 def test_scene_without_a_handle_is_refused(tmp_path) -> None:

@@ -60,7 +60,8 @@ class OpenArticulatedEnv(gym.Env):
         self.action_space = gym.spaces.Box(-1.0, 1.0, (4,), np.float32)
         self._steps = 0
         self._ever_opened = False
-        self._hold: Rotation | None = None
+        self.held_orientation: Rotation | None = None
+        """The end-effector orientation the env holds (set at reset)."""
 
     def _obs(self) -> np.ndarray:
         eef, q = self.sim.eef_pose()
@@ -81,7 +82,7 @@ class OpenArticulatedEnv(gym.Env):
         self.sim.reset()
         self._steps = 0
         self._ever_opened = False
-        self._hold = self._grasp_orientation()
+        self.held_orientation = self._grasp_orientation()
         return self._obs(), {"opened_fraction": self.sim.opened_fraction(self.joint)}
 
     def _grasp_orientation(self) -> Rotation:
@@ -101,7 +102,7 @@ class OpenArticulatedEnv(gym.Env):
         if a.shape != (4,):
             raise SimError(f"action: expected shape (4,), got {a.shape}")
         _, q = self.sim.eef_pose()
-        err = (self._hold * Rotation.from_quat(q, scalar_first=True).inv()).as_rotvec()
+        err = (self.held_orientation * Rotation.from_quat(q, scalar_first=True).inv()).as_rotvec()
         self.sim.step(np.concatenate([a[:3], np.clip(err / ROT_SCALE, -1.0, 1.0), a[3:]]))
         self._steps += 1
         frac = self.sim.opened_fraction(self.joint)
