@@ -411,14 +411,24 @@ def baseline_train_sac(
     checkpoint_every: Annotated[
         int, typer.Option(help="save a checkpoint every N steps (0: only the final model)")
     ] = 25_000,
+    demos: Annotated[
+        int, typer.Option(help="scripted demonstration episodes put in the replay buffer first")
+    ] = 0,
 ) -> None:
     """Train SAC on "open the drawer"; saves model.zip and the training curve."""
     from skilltransfer.experiments.sac_baseline import train_sac
 
-    if steps < 1 or episode_steps < 1 or checkpoint_every < 0:
-        raise LibraryError("--steps and --episode-steps must be positive, --checkpoint-every >= 0")
+    if steps < 1 or episode_steps < 1 or checkpoint_every < 0 or demos < 0:
+        raise LibraryError(
+            "--steps and --episode-steps must be positive, --checkpoint-every and --demos >= 0"
+        )
     curve = train_sac(
-        steps, out, episode_steps=episode_steps, seed=seed, checkpoint_every=checkpoint_every
+        steps,
+        out,
+        episode_steps=episode_steps,
+        seed=seed,
+        checkpoint_every=checkpoint_every,
+        demos=demos,
     )
     rewards, opened = curve["episode_rewards"], curve["episode_opened"]
     last = opened[-20:]

@@ -29,9 +29,13 @@ def train_sac(
     seed: int = 0,
     progress: bool = True,
     checkpoint_every: int = 0,
+    demos: int = 0,
 ) -> dict[str, Any]:
     """Train SAC on the drawer; writes model.zip, curve.json and curve.png to ``out`` (and
-    ``checkpoints/sac_<steps>_steps.zip`` every ``checkpoint_every`` steps when positive)."""
+    ``checkpoints/sac_<steps>_steps.zip`` every ``checkpoint_every`` steps when positive).
+
+    ``demos`` > 0 first fills the replay buffer with that many episodes of :func:`expert_action`
+    (SAC from demonstrations: the paper's SAC has none; this is a stronger baseline)."""
     import torch
     from stable_baselines3 import SAC
     from stable_baselines3.common.monitor import Monitor
@@ -53,6 +57,8 @@ def train_sac(
     )
     from stable_baselines3.common.callbacks import CheckpointCallback
 
+    demo_opened = _add_demonstrations(model, demos, episode_steps, seed) if demos else []
+
     every = max(checkpoint_every, 1) if checkpoint_every else steps + 1
     checkpoints = CheckpointCallback(every, str(out / "checkpoints"), name_prefix="sac")
     model.learn(total_timesteps=steps, progress_bar=progress, callback=checkpoints)
@@ -66,11 +72,71 @@ def train_sac(
         "episode_rewards": rewards,
         "episode_lengths": lengths,
         "episode_opened": opened,
+        "demos": demos,
+        "demos_opened": sum(demo_opened),
     }
     (out / "curve.json").write_text(json.dumps(curve, indent=2))
     _plot_curve(rewards, out / "curve.png", opened)
     env.close()
     return curve
+
+
+def expert_action(env: OpenArticulatedEnv, obs: np.ndarray, phase: int) -> tuple[np.ndarray, int]:
+    """A scripted opener in the env's 4-D action space, from the joint in the scene graph: above
+    the handle, down onto it, close for 15 steps, then move along the joint's opening direction
+    (the axis of a slide, the arc's tangent of a hinge). Returns (action, next phase)."""
+    joint = env.sim.initial_graph.joint_for(env.handle)
+    eef, handle = obs[:3].astype(float), obs[8:11].astype(float)
+    sign = np.sign(joint.open_position - joint.closed_position)
+    axis = np.asarray(joint.axis, float) / np.linalg.norm(joint.axis)
+    if joint.joint_type == "slide":
+        opening = sign * axis
+    else:
+        opening = sign * np.cross(axis, handle - np.asarray(joint.anchor, float))
+        opening /= max(float(np.linalg.norm(opening)), 1e-9)
+    if phase == 0:
+        goal, grip = handle + np.array([0.0, 0.0, 0.08]), -1.0
+    elif phase == 1:
+        goal, grip = handle, -1.0
+    elif phase < 17:
+        goal, grip = handle, 1.0
+    else:
+        goal, grip = handle + 0.05 * opening, 1.0
+    if phase < 2:
+        phase += int(np.linalg.norm(goal - eef) < 0.01)
+    else:
+        phase += 1
+    return np.r_[np.clip((goal - eef) / 0.05, -1.0, 1.0), grip].astype(np.float32), phase
+
+
+def _add_demonstrations(model, episodes: int, episode_steps: int, seed: int) -> list[bool]:
+    """Run the expert (with Gaussian action noise, sigma 0.1) and store its transitions in the
+    replay buffer; fixed-length episodes end as time-outs, not terminals."""
+    env = make_env("drawer", episode_steps)
+    rng = np.random.default_rng(seed)
+    opened = []
+    for k in range(episodes):
+        obs, _ = env.reset(seed=10_000 + seed * 1000 + k)
+        phase, info = 0, {}
+        for _ in range(episode_steps):
+            action, phase = expert_action(env, obs, phase)
+            action = np.clip(action + rng.normal(0.0, 0.1, 4), -1.0, 1.0).astype(np.float32)
+            nxt, reward, terminated, truncated, info = env.step(action)
+            end = terminated or truncated
+            model.replay_buffer.add(
+                obs[None],
+                nxt[None],
+                action[None],
+                np.array([reward]),
+                np.array([end]),
+                [{"TimeLimit.truncated": truncated and not terminated}],
+            )
+            obs = nxt
+            if end:
+                break
+        opened.append(bool(info.get("ever_opened", False)))
+    env.close()
+    return opened
 
 
 class _Rows:
