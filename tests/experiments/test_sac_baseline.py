@@ -17,3 +17,9 @@ def test_sac_trains_saves_loads_and_runs_on_the_door(tmp_path: Path) -> None:
     assert result["env"] == "door" and result["episodes"] == 1
     assert 0 <= result["successes"] <= 1
     assert 0.0 <= result["mean_opened_fraction"] <= 1.0
+
+
+def test_demonstrations_open_the_drawer_and_go_into_the_replay_buffer(tmp_path: Path) -> None:
+    curve = train_sac(300, tmp_path, episode_steps=220, seed=0, progress=False, demos=1)
+    assert curve["demos"] == 1 and curve["demos_opened"] == 1
+    assert len(curve["episode_rewards"]) == 1  # demo episodes are not training episodes

@@ -9,7 +9,7 @@ from scipy.spatial.transform import Rotation
 
 from skilltransfer.library import shipped_scene
 from skilltransfer.sim.errors import SimError
-from skilltransfer.sim.gym_envs import find_handle, open_door_env, open_drawer_env
+from skilltransfer.sim.gym_envs import expert_action, find_handle, open_door_env, open_drawer_env
 from skilltransfer.sim.scene_env import make_scene_env
 
 
@@ -78,22 +78,11 @@ def test_gym_envs_pass_the_checker_and_share_spaces() -> None:
 def test_opening_the_drawer_pays_two_a_step_and_does_not_end_the_episode() -> None:
     env = open_drawer_env(max_steps=220)
     try:
-        joint = env.sim.initial_graph.joint_for(env.handle)
-        opening = np.sign(joint.open_position - joint.closed_position) * np.asarray(joint.axis)
         obs, _ = env.reset(seed=0)
         phase, rewards, infos = 0, [], []
         for _ in range(220):
-            eef, handle = obs[:3], obs[8:11]
-            goal = [handle + np.array([0.0, 0.0, 0.08]), handle, handle, handle + 0.05 * opening][
-                min(phase, 2) if phase < 17 else 3
-            ]
-            if phase < 2 and np.linalg.norm(goal - eef) < 0.01:
-                phase += 1
-            elif phase >= 2:
-                phase += 1  # close for 15 steps, then pull
-            grip = 1.0 if phase >= 2 else -1.0
-            act = np.r_[np.clip((goal - eef) / 0.05, -1, 1), grip]
-            obs, reward, terminated, truncated, info = env.step(act)
+            action, phase = expert_action(env, obs, phase)  # the scripted opener
+            obs, reward, terminated, truncated, info = env.step(action)
             assert not terminated
             rewards.append(reward)
             infos.append(info)

@@ -11,7 +11,12 @@ from typing import Any
 import numpy as np
 
 from skilltransfer.experiments.figures import pyplot, save
-from skilltransfer.sim.gym_envs import OpenArticulatedEnv, open_door_env, open_drawer_env
+from skilltransfer.sim.gym_envs import (
+    OpenArticulatedEnv,
+    expert_action,
+    open_door_env,
+    open_drawer_env,
+)
 
 ENVS = {"drawer": open_drawer_env, "door": open_door_env}
 
@@ -79,34 +84,6 @@ def train_sac(
     _plot_curve(rewards, out / "curve.png", opened)
     env.close()
     return curve
-
-
-def expert_action(env: OpenArticulatedEnv, obs: np.ndarray, phase: int) -> tuple[np.ndarray, int]:
-    """A scripted opener in the env's 4-D action space, from the joint in the scene graph: above
-    the handle, down onto it, close for 15 steps, then move along the joint's opening direction
-    (the axis of a slide, the arc's tangent of a hinge). Returns (action, next phase)."""
-    joint = env.sim.initial_graph.joint_for(env.handle)
-    eef, handle = obs[:3].astype(float), obs[8:11].astype(float)
-    sign = np.sign(joint.open_position - joint.closed_position)
-    axis = np.asarray(joint.axis, float) / np.linalg.norm(joint.axis)
-    if joint.joint_type == "slide":
-        opening = sign * axis
-    else:
-        opening = sign * np.cross(axis, handle - np.asarray(joint.anchor, float))
-        opening /= max(float(np.linalg.norm(opening)), 1e-9)
-    if phase == 0:
-        goal, grip = handle + np.array([0.0, 0.0, 0.08]), -1.0
-    elif phase == 1:
-        goal, grip = handle, -1.0
-    elif phase < 17:
-        goal, grip = handle, 1.0
-    else:
-        goal, grip = handle + 0.05 * opening, 1.0
-    if phase < 2:
-        phase += int(np.linalg.norm(goal - eef) < 0.01)
-    else:
-        phase += 1
-    return np.r_[np.clip((goal - eef) / 0.05, -1.0, 1.0), grip].astype(np.float32), phase
 
 
 def _add_demonstrations(model, episodes: int, episode_steps: int, seed: int) -> list[bool]:
