@@ -610,7 +610,8 @@ def experiment_transfer(
     scene: Annotated[Path | None, typer.Option(help="MJCF of the new scene")] = None,
     task: Annotated[str, typer.Option(help="the new task, in words")] = DEMO_TASK,
     sac_model: Annotated[
-        Path | None, typer.Option(help="a SAC model trained on the drawer (baseline train-sac)")
+        list[Path] | None,
+        typer.Option(help="a SAC model trained on the drawer (baseline train-sac); repeatable"),
     ] = None,
     out: Annotated[Path, typer.Option(help="output directory")] = Path("results"),
     resume: Annotated[
@@ -626,8 +627,9 @@ def experiment_transfer(
 
     if episodes < 1:
         raise LibraryError("--episodes: must be at least 1")
-    if sac_model is not None and not sac_model.is_file():
-        raise LibraryError(f"{sac_model}: no saved SAC model (see baseline train-sac)")
+    for model in sac_model or []:
+        if not model.is_file():
+            raise LibraryError(f"{model}: no saved SAC model (see baseline train-sac)")
     scene = scene or shipped_scene(TRANSFER_SCENE)
     directory = Path(tempfile.mkdtemp(prefix="skilltransfer-")) / "library"
     with open_library(directory) as lib:
@@ -638,7 +640,7 @@ def experiment_transfer(
                 task,
                 episodes,
                 out,
-                sac_model=sac_model,
+                sac_models=tuple(sac_model or ()),
                 resume=resume,
                 progress=lambda it, description: track(it, description, console=console),
             )
@@ -661,10 +663,10 @@ def experiment_transfer(
                 f"[{m['wilson95'][0]:.2f}, {m['wilson95'][1]:.2f}]",
             )
         console.print(table)
-        if sac_drawer:
+        for label, m in (sac_drawer or {}).items():
             console.print(
-                f"SAC on the drawer it was trained on: {sac_drawer['successes']}/"
-                f"{sac_drawer['episodes']} opened"
+                f"SAC ({label}) on the drawer it was trained on: {m['successes']}/"
+                f"{m['episodes']} opened"
             )
         console.print(f"wrote {js} and {png}")
 

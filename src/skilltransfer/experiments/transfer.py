@@ -176,20 +176,27 @@ def _load_checkpoint(path: Path, scene: str, task: str) -> dict[str, dict[int, d
     }
 
 
+def sac_label(model: Path) -> str:
+    """A SAC model's name in the results: its training directory (or checkpoint file) name."""
+    model = Path(model)
+    return model.stem if model.parent.name == "checkpoints" else model.parent.name or model.stem
+
+
 def run_transfer_experiment(
     store: LibraryStore,
     scene_file: str | Path,
     task_text: str,
     episodes: int,
     out_dir: Path,
-    sac_model: Path | None = None,
+    sac_models: tuple[Path, ...] = (),
     resume: bool = False,
     progress: Callable | None = None,
 ) -> tuple[dict, Path, Path]:
     """Paper Table I over seeds 0..episodes-1, the same seeds for every method.
 
-    Ours and its ablations (:data:`VARIANTS`), plus SAC direct transfer when ``sac_model`` is
-    given (success = the door opened, and SAC's success on the drawer it was trained on).
+    Ours and its ablations (:data:`VARIANTS`), plus SAC direct transfer for each of
+    ``sac_models`` (success = the door opened; ``sac_on_drawer`` has each model's success on
+    the drawer it was trained on).
     ``transfer.json`` is rewritten after every episode; with ``resume`` the episodes it already
     holds are kept, not run again. ``progress(iterable, description)`` wraps the seed loops.
     """
@@ -233,29 +240,43 @@ def run_transfer_experiment(
             )
         )
         checkpoint(methods)
-    if sac_model is not None:
+    if sac_models:
+        results["sac_on_drawer"] = {}
+    for model in sac_models:
         from skilltransfer.experiments.sac_baseline import evaluate
 
-        door = evaluate(sac_model, "door", episodes=episodes, seed=0, progress=progress)
-        drawer = evaluate(sac_model, "drawer", episodes=episodes, seed=0, progress=progress)
-        per_episode[SAC_METHOD] = door["per_episode"]
+        label = sac_label(model)
+        name = f"{SAC_METHOD} ({label})"
+        cached = done.get(name, {})
+        if all(seed in cached for seed in range(episodes)):
+            door_rows = [cached[seed] for seed in range(episodes)]
+        else:
+            door_rows = evaluate(model, "door", episodes=episodes, seed=0, progress=progress)[
+                "per_episode"
+            ]
+        per_episode[name] = door_rows
         methods.append(
             method_summary(
-                SAC_METHOD,
-                [r["success"] for r in door["per_episode"]],
+                name,
+                [r["success"] for r in door_rows],
                 {
-                    "opened_rate": door["successes"] / episodes,
-                    "mean_opened_fraction": door["mean_opened_fraction"],
+                    "opened_rate": float(np.mean([r["success"] for r in door_rows])),
+                    "mean_opened_fraction": float(
+                        np.mean([r["opened_fraction"] for r in door_rows])
+                    ),
                     "note": "success = door opened; the policy has no stacking skill",
+                    "model": str(model),
                 },
             )
         )
-        results["sac_on_drawer"] = {
+        checkpoint(methods, plot=False)
+        drawer = evaluate(model, "drawer", episodes=episodes, seed=0, progress=progress)
+        results["sac_on_drawer"][label] = {
             **method_summary(
-                "SAC on the drawer (trained task)", [r["success"] for r in drawer["per_episode"]]
+                f"SAC on the drawer ({label})", [r["success"] for r in drawer["per_episode"]]
             ),
             "mean_opened_fraction": drawer["mean_opened_fraction"],
-            "model": str(sac_model),
+            "model": str(model),
         }
     js, png = checkpoint(methods)
     return {**results, "methods": methods, "per_episode": per_episode}, js, png
@@ -269,15 +290,28 @@ def write_transfer_results(results: dict, out_dir: Path) -> tuple[Path, Path]:
     js = out_dir / "transfer.json"
     js.write_text(json.dumps(results, indent=2))
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(6.5, 3.6))
     methods = results["methods"]
+    fig, ax = plt.subplots(figsize=(max(6.5, 1.9 * len(methods)), 3.8))
     rates = np.array([m["rate"] for m in methods])
     lo = np.array([m["wilson95"][0] for m in methods])
     hi = np.array([m["wilson95"][1] for m in methods])
     x = np.arange(len(methods))
-    ax.bar(x, rates, color=["tab:blue", "tab:orange", "tab:gray", "tab:red"][: len(methods)])
+    ax.bar(
+        x,
+        rates,
+        color=(["tab:blue", "tab:orange", "tab:gray"] + ["tab:red", "tab:purple"] * 4)[
+            : len(methods)
+        ],
+    )
     ax.errorbar(x, rates, yerr=[rates - lo, hi - rates], fmt="none", ecolor="k", capsize=4)
-    ax.set_xticks(x, [f"{m['method']}\n{m['successes']}/{m['episodes']}" for m in methods])
+    ax.set_xticks(
+        x,
+        [
+            f"{m['method'].replace(' (', chr(10) + '(')}\n{m['successes']}/{m['episodes']}"
+            for m in methods
+        ],
+        fontsize=8,
+    )
     ax.set_ylim(0, 1.05)
     ax.set_ylabel("success rate (95% Wilson)")
     ax.set_title(f"drawer -> door transfer, {results['episodes']} seeds")
