@@ -146,3 +146,49 @@ def test_the_experiment_checkpoints_every_episode_and_resumes(
             transfer.run_transfer_experiment(
                 lib, scene, "another task", 3, tmp_path / "out", resume=True
             )
+
+
+def test_sac_rows_per_model_are_kept_on_resume(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from skilltransfer.experiments import sac_baseline
+
+    evaluated: list[tuple[str, str]] = []
+
+    def fake_evaluate(model, env_name, episodes, seed=0, progress=None):
+        evaluated.append((Path(model).parent.name, env_name))
+        ok = env_name == "drawer"
+        rows = [{"seed": s, "success": ok, "opened_fraction": 0.8 * ok} for s in range(episodes)]
+        return {"per_episode": rows, "mean_opened_fraction": 0.8 * ok}
+
+    def fake_run(store, scene, task, seed, **kw):
+        raise AssertionError("every episode of ours is in the checkpoint")
+
+    monkeypatch.setattr(sac_baseline, "evaluate", fake_evaluate)
+    out = tmp_path / "out"
+    out.mkdir()
+    scene = str(shipped_scene("door_cabinet"))
+    row = {"success": True, "seed": 0, "opened": {"fraction": 1.0}, "cups_stacked": 3}
+    per = {name: [row] for name, _, _ in transfer.VARIANTS}
+    (out / "transfer.json").write_text(
+        json.dumps({"scene": scene, "task": "t", "per_episode": per, "methods": []})
+    )
+    monkeypatch.setattr(transfer, "transfer_and_run", fake_run)
+    models = (tmp_path / "plain" / "model.zip", tmp_path / "demos" / "model.zip")
+    with open_library(tmp_path / "lib") as lib:
+        results, _, _ = transfer.run_transfer_experiment(
+            lib, scene, "t", 1, out, sac_models=models, resume=True
+        )
+        assert evaluated == [
+            ("plain", "door"),
+            ("plain", "drawer"),
+            ("demos", "door"),
+            ("demos", "drawer"),
+        ]
+        names = [m["method"] for m in results["methods"]]
+        assert names[-2:] == ["SAC direct transfer (plain)", "SAC direct transfer (demos)"]
+        assert results["methods"][-1]["successes"] == 0
+        assert results["sac_on_drawer"]["demos"]["successes"] == 1
+        evaluated.clear()
+        transfer.run_transfer_experiment(lib, scene, "t", 1, out, sac_models=models, resume=True)
+        assert evaluated == []

@@ -246,15 +246,16 @@ def run_transfer_experiment(
         from skilltransfer.experiments.sac_baseline import evaluate
 
         label = sac_label(model)
-        name = f"{SAC_METHOD} ({label})"
-        cached = done.get(name, {})
-        if all(seed in cached for seed in range(episodes)):
-            door_rows = [cached[seed] for seed in range(episodes)]
-        else:
-            door_rows = evaluate(model, "door", episodes=episodes, seed=0, progress=progress)[
-                "per_episode"
-            ]
-        per_episode[name] = door_rows
+        name, source = f"{SAC_METHOD} ({label})", f"SAC on the drawer ({label})"
+
+        def rows(key: str, env_name: str, model: Path = model) -> list[dict]:
+            cached = done.get(key, {})
+            if all(seed in cached for seed in range(episodes)):
+                return [cached[seed] for seed in range(episodes)]
+            found = evaluate(model, env_name, episodes=episodes, seed=0, progress=progress)
+            return found["per_episode"]
+
+        door_rows = per_episode[name] = rows(name, "door")
         methods.append(
             method_summary(
                 name,
@@ -270,12 +271,11 @@ def run_transfer_experiment(
             )
         )
         checkpoint(methods, plot=False)
-        drawer = evaluate(model, "drawer", episodes=episodes, seed=0, progress=progress)
+        drawer_rows = per_episode[source] = rows(source, "drawer")
+        checkpoint(methods, plot=False)
         results["sac_on_drawer"][label] = {
-            **method_summary(
-                f"SAC on the drawer ({label})", [r["success"] for r in drawer["per_episode"]]
-            ),
-            "mean_opened_fraction": drawer["mean_opened_fraction"],
+            **method_summary(source, [r["success"] for r in drawer_rows]),
+            "mean_opened_fraction": float(np.mean([r["opened_fraction"] for r in drawer_rows])),
             "model": str(model),
         }
     js, png = checkpoint(methods)
