@@ -404,18 +404,22 @@ def motion_plan(
 # ---- SAC baseline -----------------------------------------------------------------------------
 @baseline_app.command("train-sac")
 def baseline_train_sac(
-    steps: Annotated[int, typer.Option(help="environment steps")] = 50_000,
+    steps: Annotated[int, typer.Option(help="environment steps (the paper: 1000000)")] = 60_000,
     out: Annotated[Path, typer.Option(help="output directory")] = Path("runs/sac"),
-    episode_steps: Annotated[int, typer.Option(help="steps per episode")] = 250,
+    episode_steps: Annotated[int, typer.Option(help="steps per episode (the paper: 1000)")] = 250,
     seed: Annotated[int, typer.Option(help="random seed")] = 0,
     checkpoint_every: Annotated[
-        int, typer.Option(help="save a checkpoint every N steps (0: only the final model)")
-    ] = 25_000,
+        int,
+        typer.Option(help="checkpoint and drawer evaluation every N steps (0: neither)"),
+    ] = 10_000,
     demos: Annotated[
-        int, typer.Option(help="scripted demonstration episodes put in the replay buffer first")
-    ] = 0,
+        int,
+        typer.Option(
+            help="scripted demonstration episodes in the replay buffer first (0: the paper's SAC)"
+        ),
+    ] = 20,
 ) -> None:
-    """Train SAC on "open the drawer"; saves model.zip and the training curve."""
+    """Train SAC on "open the drawer"; saves model.zip, best_model.zip and the training curve."""
     from skilltransfer.experiments.sac_baseline import train_sac
 
     if steps < 1 or episode_steps < 1 or checkpoint_every < 0 or demos < 0:
@@ -431,12 +435,18 @@ def baseline_train_sac(
         demos=demos,
     )
     rewards, opened = curve["episode_rewards"], curve["episode_opened"]
-    last = opened[-20:]
     console.print(
-        f"trained {steps} steps, {len(rewards)} episodes; last episode reward "
-        f"{rewards[-1] if rewards else float('nan'):.2f}; drawer opened in "
-        f"{sum(last)}/{len(last)} of the last training episodes; wrote {out}"
+        f"trained {steps} steps after {demos} demonstrations, {len(rewards)} episodes; the "
+        f"drawer opened in {sum(opened)} training episodes, {sum(opened[-20:])} of the last 20"
     )
+    for e in curve["evaluations"]:
+        console.print(
+            f"  evaluation at {e['steps']} steps: mean reward {e['mean_reward']}, drawer opened "
+            f"{e['drawer_opened']}/{e['episodes']}"
+        )
+    if curve["best_model"]:
+        console.print(f"best evaluation: {curve['best_model']}")
+    console.print(f"wrote {out}")
 
 
 @baseline_app.command("evaluate")

@@ -35,9 +35,15 @@ def train_sac(
     progress: bool = True,
     checkpoint_every: int = 0,
     demos: int = 0,
+    eval_episodes: int = 3,
 ) -> dict[str, Any]:
-    """Train SAC on the drawer; writes model.zip, curve.json and curve.png to ``out`` (and
-    ``checkpoints/sac_<steps>_steps.zip`` every ``checkpoint_every`` steps when positive).
+    """Train SAC on the drawer; writes model.zip, curve.json and curve.png to ``out``.
+
+    Every ``checkpoint_every`` steps (when positive) a checkpoint is saved to
+    ``checkpoints/sac_<steps>_steps.zip`` and the policy is run deterministically for
+    ``eval_episodes`` drawer episodes (SB3's EvalCallback); the best of these by mean reward is
+    ``best_model.zip``, and ``curve.json`` lists every evaluation with its drawer successes.
+    SAC is unstable here: a policy that opens the drawer can be lost again later in training.
 
     ``demos`` > 0 first fills the replay buffer with that many episodes of :func:`expert_action`
     (SAC from demonstrations: the paper's SAC has none; this is a stronger baseline)."""
@@ -54,20 +60,50 @@ def train_sac(
         "MlpPolicy",
         env,
         learning_starts=min(1000, max(steps // 10, 10)),
-        buffer_size=min(max(steps, 1000), 200_000),
+        buffer_size=200_000,  # fixed, so a shorter run is a prefix of a longer one
         batch_size=256,
         seed=seed,
         device="cpu",
         verbose=0,
     )
-    from stable_baselines3.common.callbacks import CheckpointCallback
+    from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
 
     demo_opened = _add_demonstrations(model, demos, episode_steps, seed) if demos else []
 
-    every = max(checkpoint_every, 1) if checkpoint_every else steps + 1
-    checkpoints = CheckpointCallback(every, str(out / "checkpoints"), name_prefix="sac")
-    model.learn(total_timesteps=steps, progress_bar=progress, callback=checkpoints)
+    callbacks, evaluator = [], None
+    if checkpoint_every > 0:
+        callbacks.append(
+            CheckpointCallback(checkpoint_every, str(out / "checkpoints"), name_prefix="sac")
+        )
+        evaluator = EvalCallback(
+            Monitor(make_env("drawer", episode_steps)),
+            n_eval_episodes=eval_episodes,
+            eval_freq=checkpoint_every,
+            best_model_save_path=str(out),
+            log_path=str(out / "evaluations"),
+            deterministic=True,
+            verbose=0,
+        )
+        callbacks.append(evaluator)
+    model.learn(total_timesteps=steps, progress_bar=progress, callback=callbacks)
     model.save(out / "model.zip")
+    evaluations = []
+    if evaluator is not None:
+        for step, returns, successes in zip(
+            evaluator.evaluations_timesteps,
+            evaluator.evaluations_results,
+            evaluator.evaluations_successes,
+            strict=True,
+        ):
+            evaluations.append(
+                {
+                    "steps": int(step),
+                    "mean_reward": round(float(np.mean(returns)), 2),
+                    "drawer_opened": int(sum(successes)),
+                    "episodes": len(successes),
+                }
+            )
+        evaluator.eval_env.close()
     rewards = [float(r) for r in env.get_episode_rewards()]
     lengths = [int(n) for n in env.get_episode_lengths()]
     curve = {
@@ -79,6 +115,8 @@ def train_sac(
         "episode_opened": opened,
         "demos": demos,
         "demos_opened": sum(demo_opened),
+        "evaluations": evaluations,
+        "best_model": str(out / "best_model.zip") if evaluations else None,
     }
     (out / "curve.json").write_text(json.dumps(curve, indent=2))
     _plot_curve(rewards, out / "curve.png", opened)

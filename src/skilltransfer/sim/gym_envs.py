@@ -110,7 +110,12 @@ class OpenArticulatedEnv(gym.Env):
         self._ever_opened |= success
         reward = 2.0 if success else 0.25 * (1.0 - np.tanh(10.0 * self._distance()))
         truncated = self._steps >= self.max_steps
-        info = {"opened_fraction": frac, "success": success, "ever_opened": self._ever_opened}
+        info = {
+            "opened_fraction": frac,
+            "success": success,
+            "ever_opened": self._ever_opened,
+            "is_success": self._ever_opened,  # the key stable-baselines3's evaluation reads
+        }
         return self._obs(), float(reward), False, bool(truncated), info
 
     def close(self) -> None:
