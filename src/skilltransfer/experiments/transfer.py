@@ -24,6 +24,7 @@ from skilltransfer.library import (
     shipped_task,
 )
 from skilltransfer.library.store import LibraryStore
+from skilltransfer.sim.checks import OPENED_FRACTION
 from skilltransfer.sim.executor import RunReport, SubtaskResult
 from skilltransfer.task import plan_transfer
 from skilltransfer.task.transfer import PlanReport
@@ -152,7 +153,7 @@ SAC_METHOD = "SAC direct transfer"
 
 
 def _opened(row: dict) -> bool:
-    return bool(row.get("opened") and row["opened"]["fraction"] >= 0.7)
+    return bool(row.get("opened") and row["opened"]["fraction"] >= OPENED_FRACTION)
 
 
 def _load_checkpoint(path: Path, scene: str, task: str) -> dict[str, dict[int, dict]]:
@@ -208,11 +209,7 @@ def run_transfer_experiment(
 
     def checkpoint(methods: list[dict], plot: bool = True) -> tuple[Path, Path]:
         full = {**results, "methods": methods, "per_episode": per_episode}
-        if plot:
-            return write_transfer_results(full, out_dir)
-        out_dir.mkdir(parents=True, exist_ok=True)
-        js.write_text(json.dumps(full, indent=2))
-        return js, out_dir / "transfer.png"
+        return write_transfer_results(full, out_dir, plot=plot)
 
     methods: list[dict] = []
     for name, straight, tactile in VARIANTS:
@@ -282,13 +279,16 @@ def run_transfer_experiment(
     return {**results, "methods": methods, "per_episode": per_episode}, js, png
 
 
-def write_transfer_results(results: dict, out_dir: Path) -> tuple[Path, Path]:
-    """JSON and a bar chart with the Wilson intervals."""
+def write_transfer_results(results: dict, out_dir: Path, plot: bool = True) -> tuple[Path, Path]:
+    """``transfer.json`` and (with ``plot``) ``transfer.png``, a bar chart with the Wilson
+    intervals; returns both paths."""
     from skilltransfer.experiments.figures import pyplot, save
 
     out_dir.mkdir(parents=True, exist_ok=True)
     js = out_dir / "transfer.json"
     js.write_text(json.dumps(results, indent=2))
+    if not plot:
+        return js, out_dir / "transfer.png"
     plt = pyplot()
     methods = results["methods"]
     fig, ax = plt.subplots(figsize=(max(6.5, 1.9 * len(methods)), 3.8))

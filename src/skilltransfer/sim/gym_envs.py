@@ -26,10 +26,9 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from skilltransfer.library.paths import shipped_scene
+from skilltransfer.sim.checks import OPENED_FRACTION
 from skilltransfer.sim.errors import SimError
 from skilltransfer.sim.scene_env import make_scene_env
-
-OPENED_FRACTION = 0.7
 
 
 def find_handle(graph) -> tuple[str, str]:
@@ -86,14 +85,11 @@ class OpenArticulatedEnv(gym.Env):
         return self._obs(), {"opened_fraction": self.sim.opened_fraction(self.joint)}
 
     def _grasp_orientation(self) -> Rotation:
-        """Pointing down, fingers closing across the handle's longest horizontal extent."""
-        from skilltransfer.sim.primitives import Primitives
+        """Pointing down, fingers closing across the handle's bar (the primitives' rule)."""
+        from skilltransfer.sim.primitives import Primitives, closing_across_bar
 
         part = self.sim.initial_graph.part(self.handle)
-        geom = max(part.geoms, key=lambda g: float(np.max(g.half_extents[:2])), default=None)
-        extents = np.asarray(geom.half_extents if geom else part.half_extents)
-        bar = np.eye(3)[int(np.argmax(extents[:2]))]
-        return Primitives(self.sim).closing_rotation(np.cross([0.0, 0.0, -1.0], bar))
+        return Primitives(self.sim).closing_rotation(closing_across_bar(part))
 
     def step(self, action):
         from skilltransfer.sim.primitives import ROT_SCALE

@@ -45,6 +45,15 @@ SET_DOWN_GAP = 0.004
 """m left between a carried object and the surface it is set on before the fingers open."""
 
 
+def closing_across_bar(part) -> np.ndarray:
+    """Horizontal closing direction across the longest horizontal extent of the part's geom
+    nearest the robot (the handle's bar; the robot stands at -x)."""
+    geom = max(part.geoms, key=lambda g: float(np.dot(g.center, [-1, 0, 0])), default=None)
+    extents = np.asarray(geom.half_extents if geom else part.half_extents)
+    bar = np.eye(3)[int(np.argmax(extents[:2]))]
+    return np.cross([0.0, 0.0, -1.0], bar)
+
+
 def free_above(vmap, point, max_rise: float = 0.3) -> np.ndarray | None:
     """The lowest point straight above ``point`` (within ``max_rise`` m) outside every part's
     safety margin on ``vmap``, or None."""
@@ -237,14 +246,7 @@ class Primitives:
 
     def top_down(self, req: RequireResult) -> Rotation:
         """Gripper pointing down, fingers closing across the longest extent of the target's bar."""
-        geom = (
-            max(req.target_part.geoms, key=lambda g: float(np.dot(g.center, [-1, 0, 0])))
-            if req.target_part.geoms
-            else None
-        )
-        extents = np.asarray(geom.half_extents if geom else req.target_part.half_extents)
-        bar = np.eye(3)[int(np.argmax(extents[:2]))]
-        closing = np.cross([0.0, 0.0, -1.0], bar)
+        closing = closing_across_bar(req.target_part)
         turn = Rotation.identity()
         if req.joint is not None and req.joint.joint_type == "hinge":  # the wrist turns with it
             turn = Rotation.from_rotvec(

@@ -79,8 +79,7 @@ class Contour(BaseModel):
     @property
     def lines(self) -> list[Line]:
         """The Hough segments with their directions in [0, 180) degrees."""
-        d = self.segments[:, 2:] - self.segments[:, :2]
-        angles = np.round(np.rad2deg(np.arctan2(d[:, 1], d[:, 0])) % 180.0, 3)
+        angles = np.round(segment_angles(self.segments), 3)
         return [
             Line(x1=x1, y1=y1, x2=x2, y2=y2, angle_deg=a)
             for (x1, y1, x2, y2), a in zip(self.segments.tolist(), angles.tolist(), strict=True)
@@ -179,6 +178,12 @@ def line_angle(dx: float, dy: float) -> float:
     return float(np.rad2deg(np.arctan2(dy, dx)) % 180.0)
 
 
+def segment_angles(segments: np.ndarray) -> np.ndarray:
+    """Directions of N x 4 segments (x1, y1, x2, y2) in [0, 180) degrees, as :func:`line_angle`."""
+    d = segments[:, 2:] - segments[:, :2]
+    return np.rad2deg(np.arctan2(d[:, 1], d[:, 0])) % 180.0
+
+
 def _angle_diff(a: np.ndarray, b: float) -> np.ndarray:
     d = np.abs(a - b) % 180.0
     return np.minimum(d, 180.0 - d)
@@ -190,7 +195,7 @@ def dominant_direction(segments: np.ndarray, points: np.ndarray) -> float | None
     if len(segments) == 0:
         return None
     d = segments[:, 2:] - segments[:, :2]
-    angles = np.rad2deg(np.arctan2(d[:, 1], d[:, 0])) % 180.0
+    angles = segment_angles(segments)
     lengths = np.hypot(d[:, 0], d[:, 1])
     hist = np.bincount(np.round(angles).astype(int) % 180, weights=lengths, minlength=180)
     smooth = sum(np.roll(hist, k) for k in range(-3, 4))
