@@ -192,3 +192,15 @@ def test_sac_rows_per_model_are_kept_on_resume(
         evaluated.clear()
         transfer.run_transfer_experiment(lib, scene, "t", 1, out, sac_models=models, resume=True)
         assert evaluated == []
+
+
+def test_resume_refuses_a_file_that_is_not_transfer_results(tmp_path: Path) -> None:
+    (tmp_path / "transfer.json").write_text("[1, 2]")
+    with (
+        open_library(tmp_path / "lib") as lib,
+        pytest.raises(ValueError, match="not a transfer results JSON"),
+    ):
+        transfer.run_transfer_experiment(
+            lib, shipped_scene("door_cabinet"), "t", 1, tmp_path, resume=True
+        )
+    assert (tmp_path / "transfer.json").read_text() == "[1, 2]"  # left as it was

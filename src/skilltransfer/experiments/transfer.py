@@ -166,6 +166,8 @@ def _load_checkpoint(path: Path, scene: str, task: str) -> dict[str, dict[int, d
         raise ValueError(
             f"{path}: not a transfer results JSON ({err}); move it or drop --resume"
         ) from err
+    if not isinstance(old, dict) or not isinstance(old.get("per_episode", {}), dict):
+        raise ValueError(f"{path}: not a transfer results JSON; move it or drop --resume")
     if old.get("scene") != scene or old.get("task") != task:
         raise ValueError(
             f"{path}: results are for scene {old.get('scene')!r} and task {old.get('task')!r}, "
