@@ -9,7 +9,14 @@ import numpy as np
 import pytest
 
 from skilltransfer.tactile import extract, overlay
-from skilltransfer.tactile.contour import gradients, hysteresis, non_maximum_suppression
+from skilltransfer.tactile.contour import (
+    Maxima,
+    gradients,
+    hough_segments,
+    hysteresis,
+    non_maximum_suppression,
+    segment_angles,
+)
 from skilltransfer.tactile.metrics import angle_error_deg, contour_rmse, fit_circle
 
 H, W = 240, 320
@@ -92,15 +99,31 @@ def test_no_contact_on_a_noise_frame_against_its_reference() -> None:
 def test_steps_are_vectorised_building_blocks() -> None:
     img = np.zeros((20, 20), np.float32)
     img[:, 10:] = 10.0
-    mag, theta = gradients(img)
-    assert mag[5, 9] == 10.0 and mag[5, 10] == 10.0 and mag[5, 5] == 0.0
-    thin = non_maximum_suppression(mag, theta)
-    assert np.count_nonzero(thin[5]) <= 2
-    strong = np.zeros((5, 5))
-    strong[2, 0:3] = [5, 1, 1]  # a weak run connected to a strong pixel survives
-    strong[4, 4] = 1  # an isolated weak pixel does not
-    kept = hysteresis(strong, low=1, high=5)
-    assert kept[2, :3].all() and not kept[4, 4]
+    grad = gradients(img)
+    assert grad.magnitude[5, 9] == 10.0 and grad.magnitude[5, 10] == 10.0
+    assert grad.magnitude[5, 5] == 0.0 and grad.magnitude[0, 9] == 0.0  # zero on the border
+    maxima = non_maximum_suppression(grad)
+    assert np.all(maxima.points(np.ones(len(maxima.index), bool))[:, 0] <= 10)
+    assert np.count_nonzero(maxima.mask()[5]) <= 2
+    # a weak run connected to a strong pixel survives, an isolated weak pixel does not
+    shape = (5, 5)
+    index = np.array([10, 11, 12, 24])  # row 2, columns 0-2, and (4, 4)
+    kept = hysteresis(Maxima(index, np.array([5.0, 1, 1, 1]), shape), low=1, high=5)
+    assert kept.tolist() == [True, True, True, False]
+    # pieces under min_pixels are dropped even with a strong pixel
+    assert not hysteresis(Maxima(index, np.array([5.0, 1, 1, 1]), shape), 1, 5, 4).any()
+
+
+def test_hough_segments_are_in_full_resolution_pixels() -> None:
+    edges = np.zeros((H, W), np.uint8)
+    cv2.line(edges, (40, 100), (280, 160), 255, 1)
+    segments = hough_segments(edges)
+    assert len(segments) >= 1
+    longest = segments[np.argmax(np.hypot(*(segments[:, 2:] - segments[:, :2]).T))]
+    xs = longest[[0, 2]]
+    assert xs.min() < 50 and xs.max() > 270  # scaled back from the pooled map
+    true_angle = np.rad2deg(np.arctan2(60, 240))
+    assert abs(segment_angles(longest[None])[0] - true_angle) < 2.0
 
 
 def test_overlay_draws_points_blue_and_lines_green() -> None:

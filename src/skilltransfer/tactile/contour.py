@@ -19,7 +19,7 @@ the Hough lines and the pose are taken. The *fixed* baseline uses :data:`FIXED_T
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import cv2
 import numpy as np
@@ -53,6 +53,15 @@ FAMILY_TOLERANCE_DEG = 6.0
 HOUGH_THETA = np.pi / 180
 """Hough angle resolution, rad. 2 degrees would halve the Hough time but doubled the mean
 stripe-angle error (0.10 -> 0.19 degrees, max 0.53) in ``experiment tactile``."""
+HOUGH_POOL = 2
+"""The Hough transform runs on the edge map max-pooled by this factor (half the points, about
+half the time); its segments are scaled back to full-resolution pixels, and the dominant
+direction is refined on the full-resolution points."""
+HOUGH_VOTES, HOUGH_MIN_LENGTH, HOUGH_MAX_GAP = 10, 8, 1
+"""``cv2.HoughLinesP`` threshold, minimum length and gap, in pooled pixels (x2 at full size)."""
+FAMILY_BAND = 5
+"""Width in pixels of the square band around each dominant-family segment whose points it
+fits."""
 
 
 class Line(BaseModel):
@@ -111,22 +120,22 @@ _SUM = np.ones((1, 3), np.float32)
 _TAN_22_5, _TAN_67_5 = math.tan(math.pi / 8), math.tan(3 * math.pi / 8)
 
 
-def gradients(smoothed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Central-difference gradient magnitude and quantised direction; zero on the 1-px border.
+class Gradients(NamedTuple):
+    """Central-difference gradients of a smoothed image, zero on the 1-px border (float32)."""
 
-    Direction (int8): 0 along x, 1 along the (+x, +y) diagonal, 2 along y, 3 along the (+x, -y)
-    diagonal: the gradient angle rounded to 45 degrees, as the suppression uses it.
-    """
+    magnitude: np.ndarray
+    gx: np.ndarray
+    gy: np.ndarray
+
+
+def gradients(smoothed: np.ndarray) -> Gradients:
+    """Central-difference gradient magnitude and components (x to the right, y down)."""
     img = np.ascontiguousarray(smoothed, np.float32)
     gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=1, borderType=cv2.BORDER_REPLICATE)
     gy = cv2.Sobel(img, cv2.CV_32F, 0, 1, ksize=1, borderType=cv2.BORDER_REPLICATE)
     mag = cv2.magnitude(gx, gy)
     mag[0, :] = mag[-1, :] = mag[:, 0] = mag[:, -1] = 0.0
-    ax, ay = np.abs(gx), np.abs(gy)
-    direction = np.where(gx * gy > 0, np.int8(1), np.int8(3))
-    direction[ay <= _TAN_22_5 * ax] = 0
-    direction[ay >= _TAN_67_5 * ax] = 2
-    return mag, direction
+    return Gradients(mag, gx, gy)
 
 
 def texture_threshold(mag: np.ndarray) -> float:
@@ -135,42 +144,57 @@ def texture_threshold(mag: np.ndarray) -> float:
     return float(math.floor(float(mag.sum(dtype=np.float64)) / n)) if n else 0.0
 
 
-def non_maximum_suppression(
-    mag: np.ndarray, direction: np.ndarray, floor: float = 0.0
-) -> np.ndarray:
-    """Keep pixels that are maxima along their quantised gradient direction (see
-    :func:`gradients`); pixels under ``floor`` are zeroed without being examined."""
-    h, w = mag.shape
+class Maxima(NamedTuple):
+    """Non-maximum-suppression survivors, sparse: flat pixel indices (row-major, ascending) and
+    their gradient magnitudes, in an image of ``shape`` (rows, columns)."""
+
+    index: np.ndarray
+    value: np.ndarray
+    shape: tuple[int, int]
+
+    def mask(self, selected: np.ndarray | None = None) -> np.ndarray:
+        """uint8 image, 255 at the (selected) maxima."""
+        out = np.zeros(self.shape[0] * self.shape[1], np.uint8)
+        out[self.index if selected is None else self.index[selected]] = 255
+        return out.reshape(self.shape)
+
+    def points(self, selected: np.ndarray) -> np.ndarray:
+        """N x 2 (x, y) pixels of the selected maxima, in row-major order."""
+        ys, xs = np.divmod(self.index[selected], self.shape[1])
+        return np.column_stack([xs, ys]).astype(float)
+
+
+def non_maximum_suppression(grad: Gradients, floor: float = 0.0) -> Maxima:
+    """Pixels that are maxima of the magnitude along their gradient direction rounded to 45
+    degrees; pixels at or under ``floor`` are left out without being examined."""
+    mag = grad.magnitude
+    w = mag.shape[1]
     flat = mag.ravel()
-    candidates = mag > floor
-    candidates[0, :] = candidates[-1, :] = candidates[:, 0] = candidates[:, -1] = False
-    idx = np.flatnonzero(candidates)
-    step = np.array([1, w + 1, w, w - 1])[direction.ravel()[idx]]
+    idx = np.flatnonzero(mag > max(floor, 0.0))  # the border is zero: interior pixels only
+    gx, gy = grad.gx.ravel()[idx], grad.gy.ravel()[idx]
+    ax, ay = np.abs(gx), np.abs(gy)
+    # neighbour step: along x, the (+x, +y) diagonal, along y, or the (+x, -y) diagonal
+    step = np.where(gx * gy > 0, w + 1, w - 1)
+    step[ay <= _TAN_22_5 * ax] = 1
+    step[ay >= _TAN_67_5 * ax] = w
     c = flat[idx]
-    keep = idx[(c >= flat[idx + step]) & (c >= flat[idx - step])]
-    out = np.zeros(h * w, mag.dtype)
-    out[keep] = flat[keep]
-    return out.reshape(h, w)
+    peak = (c >= flat[idx + step]) & (c >= flat[idx - step])
+    return Maxima(idx[peak], c[peak], (mag.shape[0], w))
 
 
-def hysteresis(nms: np.ndarray, low: float, high: float, min_pixels: int = 1) -> np.ndarray:
-    """Weak pixels (>= low) survive when 8-connected to a strong one (>= high), in pieces of at
-    least ``min_pixels`` (a piece that survives is a whole weak component, so one labelling)."""
-    weak = (nms >= low).astype(np.uint8)
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(weak, connectivity=8)
+def hysteresis(maxima: Maxima, low: float, high: float, min_pixels: int = 1) -> np.ndarray:
+    """Which maxima survive (bool per maximum): weak ones (>= low) 8-connected to a strong one
+    (>= high), in pieces of at least ``min_pixels`` (a piece that survives is a whole weak
+    component, so one labelling)."""
+    weak = maxima.value >= low
+    n, labels = cv2.connectedComponents(maxima.mask(weak), connectivity=8)
+    label = labels.ravel()[maxima.index[weak]]
     keep = np.zeros(n, bool)
-    keep[labels[nms >= high]] = True
-    keep &= stats[:, cv2.CC_STAT_AREA] >= min_pixels
-    keep[0] = False
-    return keep[labels]
-
-
-def drop_small(edges: np.ndarray, min_pixels: int = MIN_COMPONENT) -> np.ndarray:
-    """Remove 8-connected edge pieces smaller than ``min_pixels``."""
-    _, labels, stats, _ = cv2.connectedComponentsWithStats(edges.astype(np.uint8), connectivity=8)
-    keep = stats[:, cv2.CC_STAT_AREA] >= min_pixels
-    keep[0] = False
-    return keep[labels]
+    keep[label[maxima.value[weak] >= high]] = True
+    keep &= np.bincount(label, minlength=n) >= min_pixels
+    out = np.zeros(len(maxima.index), bool)
+    out[weak] = keep[label]
+    return out
 
 
 def line_angle(dx: float, dy: float) -> float:
@@ -189,24 +213,29 @@ def _angle_diff(a: np.ndarray, b: float) -> np.ndarray:
     return np.minimum(d, 180.0 - d)
 
 
-def dominant_direction(segments: np.ndarray, points: np.ndarray) -> float | None:
+def dominant_direction(
+    segments: np.ndarray, points: np.ndarray, shape: tuple[int, int]
+) -> float | None:
     """Length-weighted peak of the directions of ``segments`` (N x 4: x1, y1, x2, y2), refined
-    by total least squares on the ``points`` (M x 2) that lie on the dominant family."""
+    by total least squares on the ``points`` (M x 2: x, y) of an image of ``shape`` (rows,
+    columns) that lie on the dominant family."""
     if len(segments) == 0:
         return None
     d = segments[:, 2:] - segments[:, :2]
     angles = segment_angles(segments)
     lengths = np.hypot(d[:, 0], d[:, 1])
     hist = np.bincount(np.round(angles).astype(int) % 180, weights=lengths, minlength=180)
-    smooth = sum(np.roll(hist, k) for k in range(-3, 4))
+    smooth = np.convolve(np.concatenate([hist[-3:], hist, hist[:3]]), np.ones(7), "valid")
     peak = float(np.argmax(smooth))
-    family = segments[_angle_diff(angles, peak) <= FAMILY_TOLERANCE_DEG].astype(int)
-    # label the pixels within ~1.5 px of each family segment, centre the contour points of each
-    # segment on their own mean, and fit one direction to all of them (total least squares)
-    label = np.zeros((int(points[:, 1].max()) + 2, int(points[:, 0].max()) + 2), np.int32)
-    for k, (x1, y1, x2, y2) in enumerate(family.tolist(), start=1):
-        cv2.line(label, (x1, y1), (x2, y2), k, thickness=3)
-    ids = label[points[:, 1].astype(int), points[:, 0].astype(int)]
+    family = np.round(segments[_angle_diff(angles, peak) <= FAMILY_TOLERANCE_DEG]).astype(int)
+    # label the pixels in a band around each family segment (where bands overlap, the later
+    # segment's), centre the points of each segment on their own mean, and fit one direction
+    # to all of them (total least squares)
+    label = np.zeros(shape, np.uint16)
+    for k, (x1, y1, x2, y2) in enumerate(family[:65535].tolist(), start=1):
+        cv2.line(label, (x1, y1), (x2, y2), k)
+    label = cv2.dilate(label, np.ones((FAMILY_BAND, FAMILY_BAND), np.uint8))
+    ids = label[points[:, 1].astype(int), points[:, 0].astype(int)].astype(np.intp)
     counts = np.bincount(ids, minlength=len(family) + 1)
     sel = (ids > 0) & (counts[ids] >= 5)
     if sel.sum() < 5:
@@ -221,6 +250,29 @@ def dominant_direction(segments: np.ndarray, points: np.ndarray) -> float | None
     return round(line_angle(vecs[0, 1], vecs[1, 1]), 3)
 
 
+def hough_segments(edges: np.ndarray) -> np.ndarray:
+    """Probabilistic Hough segments (L x 4: x1, y1, x2, y2, full-resolution pixels) of a uint8
+    edge map, found on its :data:`HOUGH_POOL` max-pooled copy."""
+    h, w = edges.shape
+    k = HOUGH_POOL
+    pooled = cv2.resize(
+        cv2.dilate(edges, np.ones((k, k), np.uint8), anchor=(0, 0)),
+        (w // k, h // k),
+        interpolation=cv2.INTER_NEAREST,
+    )
+    found = cv2.HoughLinesP(
+        pooled,
+        rho=1,
+        theta=HOUGH_THETA,
+        threshold=HOUGH_VOTES,
+        minLineLength=HOUGH_MIN_LENGTH,
+        maxLineGap=HOUGH_MAX_GAP,
+    )
+    if found is None:
+        return np.zeros((0, 4), np.float64)
+    return found[:, 0, :] * float(k) + (k - 1) / 2.0
+
+
 def extract(
     frame: np.ndarray, reference: np.ndarray | None = None, method: Method = "adaptive"
 ) -> Contour:
@@ -228,7 +280,8 @@ def extract(
     if method not in ("adaptive", "fixed"):
         raise TactileError(f"method: expected adaptive or fixed, not {method!r}")
     smoothed = cv2.GaussianBlur(intensity(frame, reference), (0, 0), SIGMA)
-    mag, direction = gradients(smoothed)
+    grad = gradients(smoothed)
+    mag = grad.magnitude
     t_texture = texture_threshold(mag)
     if method == "adaptive":
         # the cap keeps a clean (noise-free) frame, whose mean gradient is all edge, usable
@@ -237,26 +290,17 @@ def extract(
         t_low, t_high = (max(f * t_texture, 0.5) for f in TEXTURE_FACTORS)
     else:
         (low, high), (t_low, t_high) = FIXED_THRESHOLDS, FIXED_TEXTURE_THRESHOLDS
-    nms = non_maximum_suppression(mag, direction, floor=min(low, t_low))
-    edges = hysteresis(nms, low, high, MIN_COMPONENT)
-    texture = hysteresis(nms, t_low, t_high, MIN_COMPONENT) & ~edges
+    maxima = non_maximum_suppression(grad, floor=min(low, t_low))
+    edges = hysteresis(maxima, low, high, MIN_COMPONENT)
+    texture = hysteresis(maxima, t_low, t_high, MIN_COMPONENT) & ~edges
     both = edges | texture
-    contact = cv2.countNonZero((both & (mag >= CONTACT_GRADIENT)).view(np.uint8)) >= MIN_EDGE_PIXELS
-    segments = np.zeros((0, 4), np.float64)
-    if contact:
-        found = cv2.HoughLinesP(
-            both.view(np.uint8) * np.uint8(255),
-            rho=1,
-            theta=HOUGH_THETA,
-            threshold=20,
-            minLineLength=15,
-            maxLineGap=3,
-        )
-        if found is not None:
-            segments = found[:, 0, :].astype(np.float64)
-    points, texture_points = _points(edges), _points(texture)
+    contact = np.count_nonzero(maxima.value[both] >= CONTACT_GRADIENT) >= MIN_EDGE_PIXELS
+    segments = hough_segments(maxima.mask(both)) if contact else np.zeros((0, 4), np.float64)
+    points, texture_points = maxima.points(edges), maxima.points(texture)
     dominant = (
-        dominant_direction(segments, np.concatenate([points, texture_points])) if contact else None
+        dominant_direction(segments, np.concatenate([points, texture_points]), maxima.shape)
+        if contact
+        else None
     )
     return Contour.model_construct(
         points=points,
@@ -268,11 +312,6 @@ def extract(
         contact=contact,
         method=method,
     )
-
-
-def _points(mask: np.ndarray) -> np.ndarray:
-    ys, xs = np.nonzero(mask)
-    return np.column_stack([xs, ys]).astype(float)
 
 
 def overlay(frame: np.ndarray, contour: Contour) -> np.ndarray:
