@@ -51,8 +51,8 @@ MIN_EDGE_PIXELS = 30
 FAMILY_TOLERANCE_DEG = 6.0
 """Hough segments within this of the dominant direction form its line family."""
 HOUGH_THETA = np.pi / 180
-"""Hough angle resolution, rad. 2 degrees would halve the Hough time but doubled the mean
-stripe-angle error (0.10 -> 0.19 degrees, max 0.53) in ``experiment tactile``."""
+"""Hough angle resolution, rad. 2-degree bins (tried at full resolution, 3-px family bands)
+halved the Hough time but doubled the mean stripe-angle error, 0.10 -> 0.19 degrees."""
 HOUGH_POOL = 2
 """The Hough transform runs on the edge map max-pooled by this factor (half the points, about
 half the time); its segments are scaled back to full-resolution pixels, and the dominant
