@@ -8,7 +8,10 @@ from gymnasium.utils.env_checker import check_env
 from scipy.spatial.transform import Rotation
 
 from skilltransfer.library import shipped_scene
+from skilltransfer.library.state import set_joint_position
+from skilltransfer.motion.grasps import top_down_grasp
 from skilltransfer.sim.errors import SimError
+from skilltransfer.sim.gripper import FOOTPRINT, PLACEMENT_GRASP_CLEARANCE
 from skilltransfer.sim.gym_envs import expert_action, find_handle, open_door_env, open_drawer_env
 from skilltransfer.sim.scene_env import make_scene_env
 
@@ -39,6 +42,18 @@ def test_placement_is_reproducible_per_seed_and_inside_the_cabinet(door_env) -> 
     assert {(r.child, r.parent) for r in graph.spatial("in")} == {
         (f"cup_{k}", "cabinet") for k in (1, 2, 3)
     }
+
+
+def test_placed_cups_keep_the_grasp_reserve_once_the_door_is_open(door_env) -> None:
+    for seed in (13, 47):  # placed with 1.5 cm these let a finger touch the back wall
+        door_env.reseed(seed)
+        door_env.reset()
+        graph = door_env.scene_graph()
+        for joint in graph.joints():
+            set_joint_position(graph, joint, joint.open_position)
+        for k in (1, 2, 3):
+            grasp = top_down_grasp(graph, f"cup_{k}", FOOTPRINT, min_clearance=0.0)
+            assert grasp.clearance >= PLACEMENT_GRASP_CLEARANCE, (seed, k, grasp.clearance)
 
 
 def test_scene_graph_follows_the_simulated_joint(door_env) -> None:

@@ -40,14 +40,15 @@ def top_down_grasp(
     graph: SceneGraph,
     target: str,
     footprint: Footprint = FINGERS_ONLY,
-    finger_radius: float = 0.015,
+    min_clearance: float = 0.015,
     sweep_height: float = 0.25,
     candidates: int = 12,
     resolution: float = 0.01,
     preferred: np.ndarray | None = None,
 ) -> TopDownGrasp:
-    """The collision-free closing direction with the most clearance (ties: nearest
-    ``preferred``); raises :class:`MotionError` naming the blocking part when none is free."""
+    """The closing direction with the most clearance (ties: nearest ``preferred``); raises
+    :class:`MotionError` naming the nearest part when even that one keeps less than
+    ``min_clearance`` (m) between the footprint's points and another part."""
     part = graph.part(target)
     center = np.asarray(part.center, float)
     vmap = build_voxel_map(graph, resolution=resolution, gripper_radius=0.0, exclude=(target,))
@@ -75,7 +76,7 @@ def top_down_grasp(
             best_key, best = key, TopDownGrasp(center, closing, clearance)
             worst_part = vmap.nearest_part(fingers[int(np.argmin(clear))])
     assert best is not None
-    if best.clearance < finger_radius:
+    if best.clearance < min_clearance:
         raise MotionError(
             f"no collision-free top-down grasp of {target!r}: the fingers come within "
             f"{best.clearance:.3f} m of {worst_part!r}"

@@ -18,3 +18,12 @@ FOOTPRINT = [
 ]
 """The open gripper pointing down, as (u along the closing direction, v across it, z_lo, z_hi)
 above the end-effector site, m (measured on the model's collision geoms)."""
+
+GRASP_CLEARANCE = 0.015
+"""m: the least clearance a top-down grasp may keep between the footprint's points and any
+other part (the grasp keeps the most it can find)."""
+PLACEMENT_GRASP_CLEARANCE = 0.02
+"""m: objects are only placed where each has a top-down grasp keeping this much, a reserve for
+objects nudged during an episode. The open fingers reach about 0.8 cm beyond their points and
+the map is in 1 cm voxels: placed with 1.5 cm, the open inner finger touched a cabinet's back
+wall on 2 of 50 door seeds (grasp clearances 1.54 and 1.59 cm)."""

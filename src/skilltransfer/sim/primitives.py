@@ -23,7 +23,7 @@ from skilltransfer.motion.trajectory import Trajectory, make_trajectory
 from skilltransfer.motion.voxels import build_voxel_map
 from skilltransfer.sim.contacts import body_of, contact_pairs, is_gripper_geom
 from skilltransfer.sim.errors import SimError
-from skilltransfer.sim.gripper import FOOTPRINT, HAND_HEIGHT, HAND_RADIUS
+from skilltransfer.sim.gripper import FOOTPRINT, GRASP_CLEARANCE, HAND_HEIGHT, HAND_RADIUS
 
 OPEN, CLOSE = -1.0, 1.0
 POS_SCALE = 0.05
@@ -362,7 +362,11 @@ class Primitives:
     def _approach_object(self, req: RequireResult) -> Outcome:
         try:
             grasp = top_down_grasp(
-                self.graph(), req.target, FOOTPRINT, preferred=self.closing_at_start
+                self.graph(),
+                req.target,
+                FOOTPRINT,
+                min_clearance=GRASP_CLEARANCE,
+                preferred=self.closing_at_start,
             )
         except MotionError as exc:
             return Outcome(ok=False, reason=f"approach {req.target}: {exc}")

@@ -23,7 +23,7 @@ from skilltransfer.library.state import Measurement, Pose, apply_obtain, set_joi
 from skilltransfer.motion.errors import MotionError
 from skilltransfer.motion.grasps import top_down_grasp
 from skilltransfer.sim.errors import SimError
-from skilltransfer.sim.gripper import FOOTPRINT
+from skilltransfer.sim.gripper import FOOTPRINT, PLACEMENT_GRASP_CLEARANCE
 
 TABLE_TOP = np.array([0.0, 0.0, 0.8])
 """robosuite's table-top centre in its world frame, m."""
@@ -31,8 +31,9 @@ TABLE_SIZE = (0.8, 0.8, 0.05)
 PREFIX = "scene/"
 PLACEMENT_MARGIN = 0.015
 """m: clearance kept between a sampled object and its container's walls and other objects."""
-PLACEMENT_TRIES = 100
-"""Placements drawn before giving up on one where every object can be grasped."""
+PLACEMENT_TRIES = 300
+"""Placements drawn before giving up on one where every object can be grasped (in the
+shipped door cabinet about 1 in 10 draws can be)."""
 
 
 def _robosuite_env_class():
@@ -234,7 +235,7 @@ def _define():
                 set_joint_position(graph, joint, joint.open_position)
             for name in poses:
                 try:
-                    top_down_grasp(graph, name, FOOTPRINT)
+                    top_down_grasp(graph, name, FOOTPRINT, min_clearance=PLACEMENT_GRASP_CLEARANCE)
                 except MotionError as exc:
                     return str(exc)
             return ""
