@@ -45,8 +45,10 @@ def top_down_grasp(
     candidates: int = 12,
     resolution: float = 0.01,
     preferred: np.ndarray | None = None,
+    ample: float = 0.03,
 ) -> TopDownGrasp:
-    """The closing direction with the most clearance (ties: nearest ``preferred``); raises
+    """The closing direction with the most clearance, where clearance beyond ``ample`` (m)
+    counts as ``ample`` and ties go to the direction nearest ``preferred``; raises
     :class:`MotionError` naming the nearest part when even that one keeps less than
     ``min_clearance`` (m) between the footprint's points and another part."""
     part = graph.part(target)
@@ -71,7 +73,7 @@ def top_down_grasp(
         clear = vmap.clearance(fingers)
         clearance = float(clear.min())
         align = abs(float(np.dot(closing, preferred))) if preferred is not None else 0.0
-        key = (round(clearance / resolution), align)  # clearance first, to a voxel
+        key = (min(clearance, ample), align)
         if key > best_key:
             best_key, best = key, TopDownGrasp(center, closing, clearance)
             worst_part = vmap.nearest_part(fingers[int(np.argmin(clear))])
