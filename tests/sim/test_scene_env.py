@@ -45,7 +45,7 @@ def test_placement_is_reproducible_per_seed_and_inside_the_cabinet(door_env) -> 
 
 
 def test_placed_cups_keep_the_grasp_reserve_once_the_door_is_open(door_env) -> None:
-    for seed in (13, 47):  # placed with 1.5 cm these let a finger touch the back wall
+    for seed in (13, 47):  # placed with 1.5 cm these had grasps keeping 1.54 and 1.59 cm
         door_env.reseed(seed)
         door_env.reset()
         graph = door_env.scene_graph()

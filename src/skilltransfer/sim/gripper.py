@@ -24,6 +24,6 @@ GRASP_CLEARANCE = 0.015
 other part (the grasp keeps the most it can find)."""
 PLACEMENT_GRASP_CLEARANCE = 0.02
 """m: objects are only placed where each has a top-down grasp keeping this much, a reserve for
-objects nudged during an episode. The open fingers reach about 0.8 cm beyond their points and
-the map is in 1 cm voxels: placed with 1.5 cm, the open inner finger touched a cabinet's back
-wall on 2 of 50 door seeds (grasp clearances 1.54 and 1.59 cm)."""
+objects nudged or turned in place during an episode. (It did not remove the open finger
+touching a cabinet's back wall on 2 of 50 door seeds: that comes from the arm's tracking error
+there, see the README's Table I notes.)"""
